@@ -49,6 +49,18 @@ class SurferConfig(PreTrainedConfig):
         cnn_position_embedding: add a learned 2-D position embedding to the CNN's feature-map tokens
             before TokenLearner. TokenLearner pools tokens by content, so without positions its 8
             tokens cannot say *where* an object is; ViT patch tokens (CLIP) already carry positions.
+        token_learner_coordinates: add to each TokenLearner token an embedding of its attention
+            map's expected (x, y) on the patch grid (a spatial-softmax keypoint), so pooled tokens
+            say where they look. Not in the paper; the CPU preset uses it (docs/EXPERIMENTS.md).
+        random_shift_pad: training-time random shift by up to this many pixels (DrQ / Diffusion
+            Policy augmentation; one shift per sample across its frames). 0 = off (paper).
+        state_noise_std: training-time Gaussian noise (in normalised units) on the state inputs.
+            With a k-step state history the expert's smooth motion is predictable from the arm's own
+            velocity, a shortcut (the copycat problem) that leaves the image unused; noise breaks it.
+        state_mask_dims: indices of state dimensions the policy does not see (zeroed after
+            normalisation, in training and inference), e.g. (0, 1) hides the gripper's x-y: the
+            expert's motion from the one fixed start pose is predictable from where the arm already
+            is, a shortcut that lets a policy ignore where the image says the target is.
         vision_tower_config / text_tower_config: the transformers config (dict) of the pretrained
             towers, recorded when they are first loaded and saved with checkpoints, so that loading
             a checkpoint builds the towers from it (the checkpoint's own weights then fill them)
@@ -102,6 +114,10 @@ class SurferConfig(PreTrainedConfig):
     lr_scale_text_encoder: float = 0.1
     n_scene_tokens: int = 8
     token_learner_hidden_dim: int = 64
+    token_learner_coordinates: bool = False
+    random_shift_pad: int = 0
+    state_noise_std: float = 0.0
+    state_mask_dims: tuple[int, ...] = ()
     state_hidden_dim: int = 128
     vision_tower_config: dict | None = None
     text_tower_config: dict | None = None
@@ -178,6 +194,12 @@ class SurferConfig(PreTrainedConfig):
             raise ValueError(f"`n_action_bins` must be >= 2, got {self.n_action_bins}.")
         if self.action_bin_limit <= 0:
             raise ValueError(f"`action_bin_limit` must be > 0, got {self.action_bin_limit}.")
+        if any(d < 0 for d in self.state_mask_dims) or len(set(self.state_mask_dims)) < len(self.state_mask_dims):
+            raise ValueError(f"`state_mask_dims` must be distinct state indices >= 0, got {list(self.state_mask_dims)}.")
+        if self.state_noise_std < 0:
+            raise ValueError(f"`state_noise_std` must be >= 0, got {self.state_noise_std}.")
+        if self.random_shift_pad < 0:
+            raise ValueError(f"`random_shift_pad` must be >= 0 pixels, got {self.random_shift_pad}.")
         for name in ("scene_loss_weight", "lr_scale_vision_encoder", "lr_scale_text_encoder"):
             if getattr(self, name) < 0:
                 raise ValueError(f"`{name}` must be >= 0, got {getattr(self, name)}.")
@@ -218,6 +240,9 @@ class SurferConfig(PreTrainedConfig):
             raise ValueError(
                 "Surfer needs a 1-D 'observation.state' input (x, y, z, roll, pitch, yaw, gripper)."
             )
+        if any(d >= state.shape[0] for d in self.state_mask_dims):
+            raise ValueError(f"`state_mask_dims` {list(self.state_mask_dims)} must index the {state.shape[0]} "
+                             f"state dimensions (0..{state.shape[0] - 1}).")
         action = self.action_feature
         if action is None or len(action.shape) != 1:
             raise ValueError("Surfer needs a 1-D 'action' output.")

@@ -21,7 +21,8 @@ from lerobot.utils.constants import ACTION, OBS_LANGUAGE_ATTENTION_MASK, OBS_LAN
 
 from .configuration_surfer import SurferConfig
 from .encoders import StateEncoder, TextEncoder, make_vision_backbone, tower_config_dict
-from .token_learner import TokenLearner
+from .augment import random_shift
+from .token_learner import TokenLearner, grid_side
 from .world_model import ActionPredictor, ScenePredictor, ema_update
 
 
@@ -179,7 +180,8 @@ class SurferModel(nn.Module):
         if config.vision_encoder == "clip" and config.vision_tower_config is None:
             config.vision_tower_config = tower_config_dict(self.backbone.model)
         self.backbone.requires_grad_(not config.freeze_vision_encoder)
-        self.token_learner = TokenLearner(self.backbone.out_dim, s, config.token_learner_hidden_dim)
+        side = grid_side(self.backbone.n_patches) if config.token_learner_coordinates else None
+        self.token_learner = TokenLearner(self.backbone.out_dim, s, config.token_learner_hidden_dim, side)
         self.token_proj = nn.Linear(self.backbone.out_dim, d)
         self.text_encoder = TextEncoder(config.text_model_name, frozen=config.freeze_text_encoder,
                                         tower_config=config.text_tower_config if from_ckpt else None)
@@ -259,6 +261,9 @@ class SurferModel(nn.Module):
 
     def predict_action(self, frames: Tensor, states: Tensor, text: Tensor) -> Tensor:
         """E_ap(I_{t-k:t}, (P, S_{t-k:t})) -> action-head output (values or bin logits)."""
+        if self.config.state_mask_dims:
+            states = states.clone()
+            states[..., list(self.config.state_mask_dims)] = 0.0  # the normalised mean: no information
         text_token = (text + self.text_type).unsqueeze(1)
         context = torch.cat([text_token, self.state_encoder(states) + self.state_pos], dim=1)
         return self.action_predictor(self._queries(frames), context)
@@ -282,10 +287,15 @@ class SurferModel(nn.Module):
         if self.training and self.config.instruction_dropout > 0:
             drop = torch.rand(b, 1, device=text.device) < self.config.instruction_dropout
             text = torch.where(drop, self.null_text.expand_as(text), text)
-        return frames, batch[OBS_STATE][:, :k], text
+        states = batch[OBS_STATE][:, :k]
+        if self.training and self.config.state_noise_std > 0:
+            states = states + torch.randn_like(states) * self.config.state_noise_std
+        return frames, states, text
 
     def losses(self, batch: dict[str, Tensor], images: list[Tensor], next_is_pad: Tensor | None):
         """Per-sample L_act, per-sample L_scene (None without SP) and the logged scalars."""
+        if self.training and self.config.random_shift_pad:
+            images = [random_shift(im, self.config.random_shift_pad) for im in images]
         frames, states, text = self._encode_batch(batch, images)
         head_out = self.predict_action(frames, states, text)
         target_action = batch[ACTION][:, : self.config.chunk_size]  # (B, chunk, A)

@@ -1,7 +1,10 @@
 """Why a trained checkpoint fails, in two measurements (docs/EXPERIMENTS.md, series B).
 
     MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py consistency CKPT DATASET_ROOT EPISODE
-    MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py reach CKPT SKILL N IMAGE_SIZE
+    MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py reach CKPT SKILL N IMAGE_SIZE [--trace]
+    OMP_NUM_THREADS=1 python scripts/diagnose_policy.py fit CKPT DATASET_ROOT FIRST_EPISODE N_EPISODES
+    MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py direction CKPT N IMAGE_SIZE
+    OMP_NUM_THREADS=1 python scripts/diagnose_policy.py grads CKPT DATASET_ROOT
 
 `consistency`: one dataset episode through the training path (LeRobotDataset frames, the policy's
 preprocessor) and through the evaluation path (the env rendering the episode's stored spec,
@@ -10,6 +13,15 @@ the actions must agree (else train and eval disagree), and their error against t
 actions says how well the demonstrations are fitted.
 `reach`: the first N level-1 protocol episodes of SKILL, expert and checkpoint: how near the
 fingers come to the target (x-y, and height above it there) and whether the gripper closes.
+`fit`: the checkpoint's predicted action chunks against the demonstrations' on N episodes of a
+dataset (training data, or a held-out dataset of the same task), as the fraction of the x-y action
+variance left unexplained (1 - R^2, normalised units, the first chunk step) over the approach frames
+(before the grasp); a policy that memorises its training scenes scores low there and high on new ones.
+`direction`: the first N level-1 protocol pick episodes, first observation: where the first chunk's
+first five actions take the gripper in x-y against where the target is (cosine). Every episode
+starts from the same arm pose, so only the image can say which way to go: a policy that ignores it
+moves the same way in every scene (the expert's first five actions: cosine 0.97 median).
+`grads`: gradient norms of L_act and L_scene per model part on one training batch of 32.
 """
 
 import sys
@@ -96,7 +108,7 @@ class Trace(gym.Wrapper):
         self.trace.append([*obs["agent_pos"][:3], obs["agent_pos"][-1], *target])
 
 
-def reach(ckpt: str, skill: str, n: int, size: int) -> None:
+def reach(ckpt: str, skill: str, n: int, size: int, trace: bool = False) -> None:
     specs = [s for s in protocol_episodes("level_1", 95, image_size=size) if s.skill == skill][:n]
     env_cfg = SeaWaveEnvConfig(task="level_1", image_size=size)
     for name in ("expert", ckpt):
@@ -115,12 +127,106 @@ def reach(ckpt: str, skill: str, n: int, size: int) -> None:
             print(f"   nearest x-y {100 * xy[i]:.1f} cm (start {100 * xy[0]:.1f}), {100 * (tr[i, 2] - tr[i, 6]):.1f} cm "
                   f"above it, opening there {tr[i, 3]:.3f}, smallest opening {tr[:, 3].min():.3f}, "
                   f"success {rec['success']}, {len(tr)} steps")
+            if trace:  # every 3rd step: x-y distance to the target, height above it, finger opening (cm)
+                print("     " + " ".join(f"{100 * xy[j]:.0f}/{100 * (tr[j, 2] - tr[j, 6]):.0f}/{100 * tr[j, 3]:.0f}"
+                                         for j in range(0, len(tr), 3)))
+
+
+def fit(ckpt: str, root: str, first: int, n: int) -> None:
+    from lerobot.utils.constants import ACTION
+
+    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1"), None)
+    policy, pre = lp.policy, lp.processors["preprocessor"]
+    cfg = policy.config
+    fps = 10
+    deltas = {k: [i / fps for i in cfg.observation_delta_indices] for k in cfg.image_features}
+    deltas["observation.state"] = [i / fps for i in cfg.observation_delta_indices]
+    deltas[ACTION] = [i / fps for i in cfg.action_delta_indices]
+    ds = LeRobotDataset("local/diagnose", root=root, episodes=list(range(first, first + n)), delta_timestamps=deltas)
+    keep = [i for i in range(len(ds)) if int(ds.hf_dataset[i]["frame_index"]) < 14]
+    pred, true = [], []
+    for start in range(0, len(keep), 32):
+        items = [ds[i] for i in keep[start:start + 32]]
+        batch = {k: torch.stack([it[k] for it in items]) for k in items[0] if isinstance(items[0][k], torch.Tensor)}
+        batch["task"] = [it["task"] for it in items]
+        batch = pre(batch)
+        with torch.inference_mode():
+            pred.append(policy.predict_action_chunk(batch)[:, 0, :2])
+        true.append(batch[ACTION][:, 0, :2])
+    pred, true = torch.cat(pred), torch.cat(true)
+    frame = torch.tensor([int(ds.hf_dataset[i]["frame_index"]) for i in keep])
+    print(f"{ckpt}: episodes {first}..{first + n - 1} of {root}")
+    # Frames 0-2 start from the same arm pose in every episode: only the image says where to go.
+    for name, sel in (("first 3 frames", frame < 3), ("frames 3-13", frame >= 3)):
+        p, t = pred[sel], true[sel]
+        unexplained = ((p - t) ** 2).mean(0) / t.var(0)
+        print(f"  {name} ({int(sel.sum())}): 1 - R^2 of x / y actions {unexplained[0]:.2f} / {unexplained[1]:.2f}")
+
+
+def direction(ckpt: str, n: int, size: int) -> None:
+    specs = [s for s in protocol_episodes("level_1", 95, image_size=size) if s.skill == "pick"][:n]
+    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", image_size=size), None)
+    policy, pre, post, env_pre = (lp.policy, lp.processors["preprocessor"], lp.processors["postprocessor"],
+                                  lp.processors["env_preprocessor"])
+    for spec in specs:
+        env = SeaWaveEnv(level=1, skills=["pick"], image_size=size)
+        obs, _ = env.reset(options={"episode_spec": spec})
+        o = preprocess_observation({"pixels": {"front": obs["pixels"]["front"][None]}, "agent_pos": obs["agent_pos"][None]})
+        o["task"] = [env.task_description]
+        with torch.inference_mode():
+            chunk = policy.predict_action_chunk(pre(env_pre(o)))
+        actions = np.stack([post(chunk[:, j]).squeeze(0).numpy() for j in range(min(5, chunk.shape[1]))])
+        target = next(ob for ob in spec.scene.objects if ob.name == spec.target)
+        to_target = np.array([target.x, target.y]) - obs["agent_pos"][:2]
+        move = actions[:, :2].sum(0)
+        cos = float(move @ to_target / (np.linalg.norm(move) * np.linalg.norm(to_target) + 1e-9))
+        print(f"  {spec.target:12s} target at {np.round(100 * to_target, 1)} cm, first actions go "
+              f"{np.round(100 * move, 1)} cm: cosine {cos:+.2f}")
+        env.close()
+
+
+def grads(ckpt: str, root: str) -> None:
+    from lerobot.utils.constants import ACTION
+
+    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1"), None)
+    policy, pre = lp.policy, lp.processors["preprocessor"]
+    cfg = policy.config
+    deltas = {k: [i / 10 for i in cfg.observation_delta_indices] for k in [*cfg.image_features, "observation.state"]}
+    deltas[ACTION] = [i / 10 for i in cfg.action_delta_indices]
+    ds = LeRobotDataset("local/diagnose", root=root, episodes=list(range(40)), delta_timestamps=deltas)
+    items = [ds[int(i)] for i in np.random.default_rng(0).choice(len(ds), 32, replace=False)]
+    batch = {k: torch.stack([it[k] for it in items]) for k in items[0] if isinstance(items[0][k], torch.Tensor)}
+    batch["task"] = [it["task"] for it in items]
+    batch = pre(batch)
+    policy.train()
+    act, scene, info = policy.model.losses(batch, [batch[k] for k in policy.image_keys], policy._pad_mask(batch))
+    print({k: round(v, 4) for k, v in info.items()})
+    for name, loss in (("L_act", act.mean()), ("L_scene", None if scene is None else scene.mean())):
+        if loss is None:
+            continue
+        policy.zero_grad()
+        loss.backward(retain_graph=True)
+        norms: dict[str, float] = {}
+        for pname, p in policy.named_parameters():
+            if p.grad is not None:
+                part = pname.split(".")[1]
+                norms[part] = norms.get(part, 0.0) + p.grad.pow(2).sum().item()
+        print(f"  {name} gradient norm per part: " + ", ".join(f"{k} {v ** 0.5:.3f}" for k, v in norms.items()))
 
 
 if __name__ == "__main__":
-    if len(sys.argv) < 2 or sys.argv[1] not in ("consistency", "reach"):
+    if "--help" in sys.argv[1:2] or "-h" in sys.argv[1:2]:
+        print(__doc__)
+        sys.exit(0)
+    if len(sys.argv) < 2 or sys.argv[1] not in ("consistency", "reach", "fit", "direction", "grads"):
         sys.exit(__doc__)
-    if sys.argv[1] == "consistency":
+    if sys.argv[1] == "direction":
+        direction(sys.argv[2], int(sys.argv[3]), int(sys.argv[4]))
+    elif sys.argv[1] == "grads":
+        grads(sys.argv[2], sys.argv[3])
+    elif sys.argv[1] == "fit":
+        fit(sys.argv[2], sys.argv[3], int(sys.argv[4]), int(sys.argv[5]))
+    elif sys.argv[1] == "consistency":
         consistency(sys.argv[2], sys.argv[3], int(sys.argv[4]))
     else:
-        reach(sys.argv[2], sys.argv[3], int(sys.argv[4]), int(sys.argv[5]))
+        reach(sys.argv[2], sys.argv[3], int(sys.argv[4]), int(sys.argv[5]), trace="--trace" in sys.argv[6:])

@@ -225,3 +225,20 @@ def test_tools_write_under_outputs_by_default():
     tracked = subprocess.run(["git", "ls-files", "MUJOCO_LOG.TXT"], cwd=REPO, capture_output=True, text=True,
                              check=False)
     assert tracked.returncode != 0 or not tracked.stdout.strip()  # MuJoCo's log is not a tracked file
+
+
+@pytest.mark.parametrize("error, says, not_says", [
+    (OSError(28, "No space left on device"), "write error: OSError", "fix the cause"),
+    (ConnectionError("Could not connect to the Ray cluster at 127.0.0.1:6379"), "error: ConnectionError", "free space"),
+])
+def test_generate_names_a_full_disk_and_nothing_else_as_one(error, says, not_says, tmp_path, monkeypatch, capsys):
+    import seawave_sim.datagen.generate as gen
+    from seawave_sim.datagen import cli
+
+    def fail(cfg):
+        raise error
+
+    monkeypatch.setattr(gen, "generate", fail)
+    code = cli.main([f"--root={tmp_path / 'ds'}", "--repo_id=local/x", "--num_episodes=1", "--levels=[1]"])
+    err = capsys.readouterr().err
+    assert code == 1 and says in err and not_says not in err and "resume" in err

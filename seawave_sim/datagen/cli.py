@@ -8,6 +8,7 @@ Rerunning the same command after a crash or Ctrl-C continues where it stopped.
 
 from __future__ import annotations
 
+import errno
 import os
 import sys
 
@@ -42,8 +43,12 @@ def main(argv: list[str] | None = None) -> int:
               file=sys.stderr)
         return 130
     except OSError as e:
-        print(f"seawave-generate: write error: {e}\nFinished shards and the previous output are intact; "
-              "free space and rerun the same command to resume.", file=sys.stderr)
+        # Only a full disk is a "free space" problem; ConnectionError (e.g. a Ray cluster that does
+        # not answer) and other OS errors are reported as what they are.
+        advice = "free space and rerun" if e.errno in (errno.ENOSPC, errno.EDQUOT) else "fix the cause and rerun"
+        kind = "write error" if e.errno in (errno.ENOSPC, errno.EDQUOT, errno.EROFS, errno.EACCES) else "error"
+        print(f"seawave-generate: {kind}: {type(e).__name__}: {e}\nFinished shards and the previous output are "
+              f"intact; {advice} the same command to resume.", file=sys.stderr)
         return 1
     print(report(summary))
     print(f"dataset: {cfg.root_path} (repo_id {cfg.repo_id}), {summary.get('wall_s', 0):.1f} s")
