@@ -51,12 +51,14 @@ class SurferConfig(PreTrainedConfig):
             tokens cannot say *where* an object is; ViT patch tokens (CLIP) already carry positions.
         token_learner_coordinates: add to each TokenLearner token an embedding of its attention
             map's expected (x, y) on the patch grid (a spatial-softmax keypoint), so pooled tokens
-            say where they look. Not in the paper; the CPU preset uses it (docs/EXPERIMENTS.md).
+            say where they look. Not in the paper; off in both presets (series D in docs/EXPERIMENTS.md:
+            it helps a localisation probe, not yet a policy).
         random_shift_pad: training-time random shift by up to this many pixels (DrQ / Diffusion
             Policy augmentation; one shift per sample across its frames). 0 = off (paper).
         state_noise_std: training-time Gaussian noise (in normalised units) on the state inputs.
             With a k-step state history the expert's smooth motion is predictable from the arm's own
-            velocity, a shortcut (the copycat problem) that leaves the image unused; noise breaks it.
+            velocity, a shortcut (the copycat problem) that leaves the image unused; noise is meant to
+            break it (it did not raise pick success in series D, run D4).
         state_mask_dims: indices of state dimensions the policy does not see (zeroed after
             normalisation, in training and inference), e.g. (0, 1) hides the gripper's x-y: the
             expert's motion from the one fixed start pose is predictable from where the arm already

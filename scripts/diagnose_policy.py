@@ -132,17 +132,21 @@ def reach(ckpt: str, skill: str, n: int, size: int, trace: bool = False) -> None
                                          for j in range(0, len(tr), 3)))
 
 
+def training_dataset(policy, root: str, episodes: list[int]) -> LeRobotDataset:
+    """The dataset as lerobot-train reads it for this policy (its history, t+1 frame and chunk)."""
+    from lerobot.datasets.factory import resolve_delta_timestamps
+    from lerobot.datasets.lerobot_dataset import LeRobotDatasetMetadata
+
+    deltas = resolve_delta_timestamps(policy.config, LeRobotDatasetMetadata("local/diagnose", root=root))
+    return LeRobotDataset("local/diagnose", root=root, episodes=episodes, delta_timestamps=deltas)
+
+
 def fit(ckpt: str, root: str, first: int, n: int) -> None:
     from lerobot.utils.constants import ACTION
 
     lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1"), None)
     policy, pre = lp.policy, lp.processors["preprocessor"]
-    cfg = policy.config
-    fps = 10
-    deltas = {k: [i / fps for i in cfg.observation_delta_indices] for k in cfg.image_features}
-    deltas["observation.state"] = [i / fps for i in cfg.observation_delta_indices]
-    deltas[ACTION] = [i / fps for i in cfg.action_delta_indices]
-    ds = LeRobotDataset("local/diagnose", root=root, episodes=list(range(first, first + n)), delta_timestamps=deltas)
+    ds = training_dataset(policy, root, list(range(first, first + n)))
     keep = [i for i in range(len(ds)) if int(ds.hf_dataset[i]["frame_index"]) < 14]
     pred, true = [], []
     for start in range(0, len(keep), 32):
@@ -186,19 +190,15 @@ def direction(ckpt: str, n: int, size: int) -> None:
 
 
 def grads(ckpt: str, root: str) -> None:
-    from lerobot.utils.constants import ACTION
-
     lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1"), None)
     policy, pre = lp.policy, lp.processors["preprocessor"]
-    cfg = policy.config
-    deltas = {k: [i / 10 for i in cfg.observation_delta_indices] for k in [*cfg.image_features, "observation.state"]}
-    deltas[ACTION] = [i / 10 for i in cfg.action_delta_indices]
-    ds = LeRobotDataset("local/diagnose", root=root, episodes=list(range(40)), delta_timestamps=deltas)
+    ds = training_dataset(policy, root, list(range(40)))
     items = [ds[int(i)] for i in np.random.default_rng(0).choice(len(ds), 32, replace=False)]
     batch = {k: torch.stack([it[k] for it in items]) for k in items[0] if isinstance(items[0][k], torch.Tensor)}
     batch["task"] = [it["task"] for it in items]
     batch = pre(batch)
     policy.train()
+    torch.manual_seed(0)  # dropout and random shift: the same draw on every run
     act, scene, info = policy.model.losses(batch, [batch[k] for k in policy.image_keys], policy._pad_mask(batch))
     print({k: round(v, 4) for k, v in info.items()})
     for name, loss in (("L_act", act.mean()), ("L_scene", None if scene is None else scene.mean())):

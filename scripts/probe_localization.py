@@ -28,6 +28,7 @@ from lerobot_surfer.augment import random_shift
 from lerobot_surfer.encoders import ConvBackbone
 from lerobot_surfer.token_learner import TokenLearner, grid_side
 
+CPU_PRESET = Path(__file__).resolve().parents[1] / "configs" / "surfer_cpu.json"
 HELD_OUT = 30
 BEFORE_GRASP = 14  # frames 0..13: the expert is still approaching, the target is where the spec put it
 
@@ -55,7 +56,8 @@ class Localiser(nn.Module):
     def __init__(self, image_size: int, coordinates: bool, pool: str = "flatten", n_tokens: int = 8):
         super().__init__()
         self.pool = pool
-        self.backbone = ConvBackbone((32, 64, 96, 128), image_size, position_embedding=False)
+        channels = json.loads(CPU_PRESET.read_text())["policy"]["cnn_channels"]  # the encoder Surfer-CPU trains
+        self.backbone = ConvBackbone(tuple(channels), image_size, position_embedding=False)
         side = grid_side(self.backbone.n_patches) if coordinates else None
         self.token_learner = TokenLearner(self.backbone.out_dim, n_tokens, 64, side)
         width = self.backbone.out_dim * (n_tokens if pool == "flatten" else 1)
