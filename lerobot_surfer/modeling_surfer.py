@@ -81,9 +81,14 @@ class SurferPolicy(PreTrainedPolicy):
         """Called by lerobot-train after each optimiser step: move the EMA target encoder."""
         self.model.update_target()
 
+    def _training_images(self, batch: dict[str, Tensor]) -> list[Tensor]:
+        """(B, T, C, H, W) per camera. LeRobot's video decoding drops the time axis when a single
+        frame is asked for (k=1 without scene prediction): put it back."""
+        return [batch[k].unsqueeze(1) if batch[k].ndim == 4 else batch[k] for k in self.image_keys]
+
     def forward(self, batch: dict[str, Tensor], reduction: str = "mean") -> tuple[Tensor, dict]:
         """L_act + lambda * L_scene; `reduction="none"` gives per-sample losses (sample weighting)."""
-        images = [batch[k] for k in self.image_keys]
+        images = self._training_images(batch)
         act, scene, info = self.model.losses(batch, images, self._pad_mask(batch))
         per_sample = act if scene is None else act + self.config.scene_loss_weight * scene
         return (per_sample.mean() if reduction == "mean" else per_sample), info
@@ -161,7 +166,7 @@ class SurferPolicy(PreTrainedPolicy):
     def predict_next_scene(self, batch: dict[str, Tensor]) -> tuple[Tensor, Tensor]:
         """For visualisation: (predicted, actual) tokens of frame t+1 for a training-format batch."""
         self.eval()
-        return self.model.scene_prediction(batch, [batch[k] for k in self.image_keys])
+        return self.model.scene_prediction(batch, self._training_images(batch))
 
 
 class SurferModel(nn.Module):

@@ -46,10 +46,22 @@ from seawave_sim.env import SeaWaveEnv  # noqa: E402
 from seawave_sim.lerobot_env import SeaWaveEnvConfig  # noqa: E402
 from seawave_sim.scene import EpisodeSpec  # noqa: E402
 
+def _batch(obs: dict) -> dict:
+    """One env observation (every camera it renders) as LeRobot's rollout hands it to the policy."""
+    return preprocess_observation({"pixels": {k: v[None] for k, v in obs["pixels"].items()},
+                                   "agent_pos": obs["agent_pos"][None]})
+
+
+def _wrist(ckpt: str) -> bool:
+    """Whether the checkpoint reads the hand camera (then the env must render it)."""
+    return "wrist" in pol.camera_inputs(ckpt)
+
+
 def consistency(ckpt: str, root: str, ep: int) -> None:
     spec = EpisodeSpec.from_dict(episode_records(root)[ep]["spec"])
     size = spec.scene.camera.width
-    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task=f"level_{spec.level}", image_size=size), None)
+    wrist = _wrist(ckpt)
+    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task=f"level_{spec.level}", image_size=size, wrist_camera=wrist), None)
     policy, pre, post, env_pre = (lp.policy, lp.processors["preprocessor"], lp.processors["postprocessor"],
                                   lp.processors["env_preprocessor"])
     ds = LeRobotDataset("local/diagnose", root=root, episodes=[ep])
@@ -67,12 +79,13 @@ def consistency(ckpt: str, root: str, ep: int) -> None:
         demo.append(item["action"].numpy())
 
     # evaluation path: the env renders the stored spec and steps the recorded actions
-    env = SeaWaveEnv(level=spec.level, skills=[spec.skill], image_size=size, episode_length=n, variant=spec.variant)
+    env = SeaWaveEnv(level=spec.level, skills=[spec.skill], image_size=size, episode_length=n, variant=spec.variant,
+                     wrist_camera=wrist)
     obs, _ = env.reset(options={"episode_spec": spec})
     policy.reset()
     from_env = []
     for i in range(n):
-        o = preprocess_observation({"pixels": {"front": obs["pixels"]["front"][None]}, "agent_pos": obs["agent_pos"][None]})
+        o = _batch(obs)
         o["task"] = [env.task_description]
         o = env_pre(o)
         if i == 0:
@@ -110,13 +123,15 @@ class Trace(gym.Wrapper):
 
 def reach(ckpt: str, skill: str, n: int, size: int, trace: bool = False) -> None:
     specs = [s for s in protocol_episodes("level_1", 95, image_size=size) if s.skill == skill][:n]
-    env_cfg = SeaWaveEnvConfig(task="level_1", image_size=size)
+    wrist = _wrist(ckpt)
+    env_cfg = SeaWaveEnvConfig(task="level_1", image_size=size, wrist_camera=wrist)
     for name in ("expert", ckpt):
         lp = pol.load_policy(name, env_cfg, None)
         kind = None if lp.kind == "checkpoint" else lp.kind
         print(lp.label, skill)
         for spec in specs:
-            make = lambda spec=spec: Trace(Driver(SeaWaveEnv(level=1, image_size=size, episode_specs=[spec]), kind, 0))
+            make = lambda spec=spec: Trace(Driver(SeaWaveEnv(level=1, image_size=size, episode_specs=[spec],
+                                                                  wrist_camera=wrist), kind, 0))
             vec = gym.vector.SyncVectorEnv([freeze_after_episode_end(make)])
             with torch.no_grad():
                 le.rollout(env=vec, seeds=[0], **lp.rollout_kwargs())
@@ -169,13 +184,14 @@ def fit(ckpt: str, root: str, first: int, n: int) -> None:
 
 def direction(ckpt: str, n: int, size: int) -> None:
     specs = [s for s in protocol_episodes("level_1", 95, image_size=size) if s.skill == "pick"][:n]
-    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", image_size=size), None)
+    wrist = _wrist(ckpt)
+    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", image_size=size, wrist_camera=wrist), None)
     policy, pre, post, env_pre = (lp.policy, lp.processors["preprocessor"], lp.processors["postprocessor"],
                                   lp.processors["env_preprocessor"])
     for spec in specs:
-        env = SeaWaveEnv(level=1, skills=["pick"], image_size=size)
+        env = SeaWaveEnv(level=1, skills=["pick"], image_size=size, wrist_camera=wrist)
         obs, _ = env.reset(options={"episode_spec": spec})
-        o = preprocess_observation({"pixels": {"front": obs["pixels"]["front"][None]}, "agent_pos": obs["agent_pos"][None]})
+        o = _batch(obs)
         o["task"] = [env.task_description]
         with torch.inference_mode():
             chunk = policy.predict_action_chunk(pre(env_pre(o)))

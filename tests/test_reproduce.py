@@ -104,6 +104,15 @@ def test_pipeline_plans_every_model_with_the_same_data_and_budget():
     assert any("--policies=[expert,blind,random]" in a for a in jobs["bench_builtins"].command)
 
 
+def test_wrist_camera_flag_reaches_the_generator():
+    off = {j.name: j for j in build_jobs(ReproConfig(output_dir="/tmp/x"))}["generate"].command
+    on = {j.name: j for j in build_jobs(ReproConfig(output_dir="/tmp/x", wrist_camera=True))}["generate"].command
+    assert "--wrist_camera=false" in off and "--wrist_camera=true" in on
+
+
 def test_bad_options_fail_before_any_work(tmp_path, capsys):
     assert main([f"--output_dir={tmp_path}", "--models=[surfer,rt1]"]) == 2
     assert "rt1" in capsys.readouterr().err and not (tmp_path / "state").exists()
+    with pytest.raises(SystemExit):  # argparse names the bad value
+        main([f"--output_dir={tmp_path}", "--wrist_camera=maybe"])
+    assert "expected true or false" in capsys.readouterr().err

@@ -36,6 +36,23 @@ def test_chunk_head_predicts_and_is_trained_on_future_actions():
     assert act3[0] > act[0] + 0.1
 
 
+def test_single_frame_without_scene_prediction_trains_on_the_whole_image():
+    """k=1 without scene prediction asks the dataset for one frame, and LeRobot then returns video
+    frames without a time axis (B, C, H, W): the loss must see each sample's image, not a slice."""
+    policy, cfg, meta = _policy(n_obs_steps=1, use_scene_prediction=False, chunk_size=2, n_action_steps=1)
+    batch, _, _ = tiny_batch(cfg, meta, batch_size=4, indices=[0, 3, 13, 20])
+    assert batch[IMG].ndim == 4  # what LeRobot hands over
+    policy.train()
+    loss, info = policy.forward(batch)
+    loss.backward()
+    assert torch.isfinite(loss) and info["loss_act"] > 0
+    assert policy.model.backbone.net[0].weight.grad.abs().sum() > 0  # the image reached the loss
+    policy.eval()
+    per_sample = policy.forward(batch, reduction="none")[0]
+    flipped = dict(batch, **{IMG: batch[IMG].flip(0)})  # another sample's image changes its loss
+    assert not torch.allclose(per_sample, policy.forward(flipped, reduction="none")[0])
+
+
 def test_select_action_runs_the_model_once_per_n_action_steps():
     policy, cfg, meta = _policy(chunk_size=4, n_action_steps=3)
     batch, pre, _ = tiny_batch(cfg, meta, batch_size=1)

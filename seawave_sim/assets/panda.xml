@@ -60,7 +60,9 @@
                       <geom name="hand_palm" type="box" size="0.025 0.09 0.022" pos="0 0 0.035" mass="0.73"/>
                       <geom name="hand_base" type="cylinder" size="0.04 0.01" pos="0 0 0.01" class="panda_dark" mass="0.001"/>
                       <site name="tcp" pos="0 0 0.1034" size="0.006" rgba="0 1 0 0" group="4"/>
-                      <camera name="wrist" pos="0.06 0 0.02" xyaxes="0 -1 0 0.5 0 0.866" fovy="70"/>
+                      <!-- eye-in-hand camera, 7 cm ahead of the palm, looking down along the fingers (10 deg back,
+                           so the fingertips are in view); image up = away from the robot, as the front camera -->
+                      <camera name="wrist" pos="0.07 0 0.02" xyaxes="0 1 0 0.985 0 0.174" fovy="80"/>
                       <body gravcomp="1" name="panda_leftfinger" pos="0 0 0.0584">
                         <joint name="finger_left" type="slide" axis="0 1 0" range="0 0.04" damping="10" armature="0.05" frictionloss="0"/>
                         <geom name="left_finger" type="box" size="0.01 0.006 0.02" pos="0 0.012 0.02" mass="0.015" class="panda_dark"/>

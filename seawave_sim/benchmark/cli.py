@@ -48,6 +48,7 @@ class BenchmarkConfig:
     batch_size: int = 2  # sub-envs per vector env (one per core is the sweet spot on CPU)
     use_async_envs: bool = True  # LeRobot's choice: AsyncVectorEnv when batch_size > 1
     image_size: int = 224
+    wrist_camera: bool | None = None  # render the hand camera too; default: when a checkpoint reads observation.images.wrist
     episode_length: int = 100
     skills: list[str] | None = None
     object_set: str = "paper_train"
@@ -90,6 +91,15 @@ def prepare(cfg: BenchmarkConfig) -> tuple[list[str], list[str], dict]:
     if cfg.floor and "blind" not in specs:
         specs.append("blind")
     labels = pol.check_policies(specs)
+    cameras = {s: pol.camera_inputs(s) for s in specs}
+    unknown = {s: c for s, c in cameras.items() if set(c) - {"front", "wrist"}}
+    if unknown:
+        raise SpecError(f"policies read cameras SeaWave does not have (it has front and wrist): {unknown}")
+    readers = [s for s, c in cameras.items() if "wrist" in c]
+    if cfg.wrist_camera is False and readers:
+        raise SpecError(f"--wrist_camera=false, but {readers} read observation.images.wrist; drop the flag "
+                        "(it defaults to on for such checkpoints)")
+    cfg.wrist_camera = bool(readers) if cfg.wrist_camera is None else cfg.wrist_camera  # recorded in results.json
     for s in cfg.skills or ():
         check_choice("skill", s, SKILLS)
     if cfg.n_episodes is not None and cfg.n_episodes < 1:
@@ -130,9 +140,9 @@ def run(cfg: BenchmarkConfig) -> dict:
     from seawave_sim.lerobot_env import SeaWaveEnvConfig
 
     env_cfg = SeaWaveEnvConfig(task=tasks[0], image_size=cfg.image_size, episode_length=cfg.episode_length,
-                               skills=cfg.skills, object_set=cfg.object_set)
+                               skills=cfg.skills, object_set=cfg.object_set, wrist_camera=cfg.wrist_camera)
     env_kwargs = dict(image_size=cfg.image_size, episode_length=cfg.episode_length, object_set=cfg.object_set,
-                      instruction_library=cfg.instructions)
+                      instruction_library=cfg.instructions, wrist_camera=cfg.wrist_camera)
     records_path = out / "episodes.jsonl"
     all_eps: dict[str, dict[str, list[dict]]] = {}
     t0 = time.time()

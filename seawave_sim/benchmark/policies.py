@@ -162,6 +162,16 @@ def check_policies(specs: list[str]) -> list[str]:
     return labels
 
 
+def camera_inputs(spec: str) -> list[str]:
+    """The cameras a policy reads: ["front", "wrist"] from a checkpoint's `observation.images.*`
+    input features; none for the built-ins (they do not look)."""
+    if is_builtin(spec):
+        return []
+    cfg = json.loads((resolve_checkpoint(spec) / "config.json").read_text())
+    prefix = "observation.images."
+    return sorted(k[len(prefix):] for k in cfg.get("input_features") or {} if k.startswith(prefix))
+
+
 def policy_fingerprint(spec: str) -> str:
     """sha256 (16 hex) over a checkpoint folder's files (weights, config, processors), or over a
     built-in policy's source files."""

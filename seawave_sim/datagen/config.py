@@ -14,7 +14,7 @@ BACKENDS = ("local", "ray")
 VCODECS = ("libsvtav1", "h264", "hevc", "libaom-av1")
 # settings that determine the episodes; a resumed run must use the same ones
 IDENTITY_KEYS = ("repo_id", "levels", "skills", "variant", "object_set", "image_size", "fps", "seed",
-                 "episode_length", "max_attempts", "vcodec")
+                 "episode_length", "max_attempts", "vcodec", "wrist_camera")
 
 
 class ConfigError(ValueError):
@@ -32,6 +32,7 @@ class GenerateConfig:
     object_set: str = "paper_train"
     num_workers: int = 1  # worker processes on this machine (or Ray tasks in flight)
     image_size: int = 224
+    wrist_camera: bool = False  # also record the hand camera as observation.images.wrist
     fps: int = CONTROL_HZ
     seed: int = 0
     episode_length: int = 100  # control steps before an attempt counts as failed

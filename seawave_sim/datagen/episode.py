@@ -16,15 +16,14 @@ from seawave_sim.sim import PhysicsError
 
 STATE_NAMES = ["x", "y", "z", "roll", "pitch", "yaw", "gripper"]
 ACTION_NAMES = ["dx", "dy", "dz", "droll", "dpitch", "dyaw", "gripper"]
+CAMERAS = ("front", "wrist")  # the workspace camera, then the optional hand camera
 
 
-def features(image_size: int) -> dict:
+def features(image_size: int, wrist_camera: bool = False) -> dict:
+    video = {"dtype": "video", "shape": (image_size, image_size, 3), "names": ["height", "width", "channels"]}
+    cameras = CAMERAS if wrist_camera else CAMERAS[:1]
     return {
-        "observation.images.front": {
-            "dtype": "video",
-            "shape": (image_size, image_size, 3),
-            "names": ["height", "width", "channels"],
-        },
+        **{f"observation.images.{cam}": dict(video) for cam in cameras},
         "observation.state": {"dtype": "float32", "shape": (7,), "names": STATE_NAMES},
         "action": {"dtype": "float32", "shape": (7,), "names": ACTION_NAMES},
     }
@@ -64,7 +63,7 @@ class Attempt:
     spec: EpisodeSpec
     seed: int
     task: str = ""
-    images: list = field(default_factory=list)
+    images: list = field(default_factory=list)  # one {camera: HxWx3} dict per frame
     states: list = field(default_factory=list)
     actions: list = field(default_factory=list)
     success: bool = False
@@ -82,11 +81,12 @@ def make_spec(cfg, slot: int, attempt: int) -> tuple[EpisodeSpec, int]:
 
 
 def run_attempt(spec: EpisodeSpec, seed: int, image_size: int, episode_length: int,
-                planner: PlannerConfig | None = None, record: bool = True, scripted: bool = False) -> Attempt:
+                planner: PlannerConfig | None = None, record: bool = True, scripted: bool = False,
+                wrist_camera: bool = False) -> Attempt:
     """Roll the planned expert out in SeaWaveEnv; frames are (observation_t, action_t) until the
     step on which the success predicate first holds (the env terminates there)."""
     env = SeaWaveEnv(level=spec.level, skills=[spec.skill], image_size=image_size,
-                     episode_length=episode_length, variant=spec.variant)
+                     episode_length=episode_length, variant=spec.variant, wrist_camera=wrist_camera)
     out = Attempt(spec=spec, seed=seed)
     t_render = [0.0]
     t_setup = 0.0
@@ -111,7 +111,7 @@ def run_attempt(spec: EpisodeSpec, seed: int, image_size: int, episode_length: i
         for _ in range(episode_length):
             action = expert.act()
             if record:
-                out.images.append(obs["pixels"]["front"])
+                out.images.append(dict(obs["pixels"]))
                 out.states.append(obs["agent_pos"].copy())
                 out.actions.append(action)
             obs, _, terminated, truncated, info = env.step(action)

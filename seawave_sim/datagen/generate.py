@@ -44,12 +44,17 @@ class Progress:
         self.bar.close()
 
 
+LEGACY_IDENTITY = {"wrist_camera": False}
+
+
 def _state(root: Path, work: Path, identity: dict):
     """(covered slots, kept so far) from the output dataset and the committed shards; refuses to
     resume with settings that would change the episodes."""
     prev = read_summary(root)
     saved = json.loads((work / CONFIG_FILE).read_text()) if (work / CONFIG_FILE).exists() else None
     for other in (prev and prev["identity"], saved):
+        if other:  # datasets made before a key existed were made with its default
+            other = {**LEGACY_IDENTITY, **other}
         if other and other != identity:
             diff = {k: (other.get(k), identity[k]) for k in identity if other.get(k) != identity[k]}
             raise ConfigError(f"{root} was generated with different settings {diff} (old, new); "

@@ -36,7 +36,8 @@ def card_context(root: Path, repo_id: str, license: str = "apache-2.0") -> dict:
     features = [{"key": k, "dtype": v["dtype"], "shape": tuple(v["shape"]), "names": v.get("names")}
                 for k, v in info["features"].items()]
     args = [f"--{k}=[{','.join(map(str, cfg[k]))}]" if isinstance(cfg[k], list) else f"--{k}={cfg[k]}" for k in
-            ("repo_id", "num_episodes", "levels", "skills", "variant", "object_set", "image_size", "fps", "seed")
+            ("repo_id", "num_episodes", "levels", "skills", "variant", "object_set", "image_size", "wrist_camera", "fps",
+             "seed")
             if k in cfg]
     nbytes = summary.get("dataset_bytes", 0)
     return {

@@ -80,7 +80,7 @@ def generate_shard(cfg_dict: dict, slots: list[int], work_dir: str, events=None)
         return json.loads((final / "meta" / SHARD_FILE).read_text())
     tmp = work / f"tmp-{min(slots):07d}-{os.getpid()}"
     shutil.rmtree(tmp, ignore_errors=True)
-    ds = LeRobotDataset.create(repo_id=cfg.repo_id, fps=cfg.fps, features=features(cfg.image_size), root=tmp,
+    ds = LeRobotDataset.create(repo_id=cfg.repo_id, fps=cfg.fps, features=features(cfg.image_size, cfg.wrist_camera), root=tmp,
                                robot_type=ROBOT_TYPE, use_videos=True,
                                rgb_encoder=RGBEncoderConfig(vcodec=cfg.vcodec),
                                streaming_encoding=cfg.streaming_encoding,
@@ -97,7 +97,7 @@ def generate_shard(cfg_dict: dict, slots: list[int], work_dir: str, events=None)
             except SpecError:  # this seed's scene could not be laid out: try the next one
                 counts["failures"][slot_task(slot, combos)[1]]["scene"] += 1
                 continue
-            a = run_attempt(spec, seed, cfg.image_size, cfg.episode_length, planner)
+            a = run_attempt(spec, seed, cfg.image_size, cfg.episode_length, planner, wrist_camera=cfg.wrist_camera)
             counts["attempts"][spec.skill] += 1
             for k, v in a.timing.items():
                 counts["timing"][k] += v
@@ -107,8 +107,9 @@ def generate_shard(cfg_dict: dict, slots: list[int], work_dir: str, events=None)
                     events("failed", spec.skill, a.reason)
                 continue
             t = time.perf_counter()
-            for img, st, act in zip(a.images, a.states, a.actions):
-                ds.add_frame({"observation.images.front": img, "observation.state": st, "action": act, "task": a.task})
+            for cams, st, act in zip(a.images, a.states, a.actions):
+                images = {f"observation.images.{cam}": img for cam, img in cams.items()}
+                ds.add_frame({**images, "observation.state": st, "action": act, "task": a.task})
             ds.save_episode()
             counts["timing"]["encode_s"] += time.perf_counter() - t
             counts["kept"][spec.skill] += 1

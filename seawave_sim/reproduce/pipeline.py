@@ -48,6 +48,7 @@ class ReproConfig:
     publish_dir: str | None = None  # where RESULTS.md and its figures go (make reproduce: docs)
     episodes: int = 2000  # demonstrations, levels 1-4
     image_size: int = 96
+    wrist_camera: bool = False  # also record (and let the policies see) the hand camera
     steps: int = 4000
     batch_size: int = 32
     checkpoints: int = 4  # saved per run; the learning curve evaluates each
@@ -87,7 +88,8 @@ def build_jobs(cfg: ReproConfig) -> list[Job]:
     out = cfg.out
     jobs = [Job("generate", [str(BIN / "seawave-generate"), "--repo_id=local/seawave_reproduce",
                              f"--root={out / 'dataset'}", f"--num_episodes={cfg.episodes}", "--levels=[1,2,3,4]",
-                             f"--image_size={cfg.image_size}", "--num_workers=2", f"--seed={cfg.seed}"],
+                             f"--image_size={cfg.image_size}", "--num_workers=2", f"--seed={cfg.seed}",
+                             f"--wrist_camera={str(cfg.wrist_camera).lower()}"],
                 cores=2, env=THREADS, estimate_min=cfg.episodes / 150)]
     jobs.append(Job("bench_builtins", _bench_cmd(cfg, list(BUILTINS), out / "bench" / "builtins"),
                     env=THREADS, estimate_min=25))
@@ -114,11 +116,17 @@ def estimate_minutes(jobs: list[Job], cores: int = 2) -> float:
     return sum(j.estimate_min * j.cores for j in jobs) / cores
 
 
+def _flag(text: str) -> bool:
+    if text.lower() not in ("true", "false", "1", "0"):
+        raise argparse.ArgumentTypeError(f"expected true or false, got {text!r}")
+    return text.lower() in ("true", "1")
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     for f, default in asdict(ReproConfig()).items():
         kind = type(default) if default is not None and not isinstance(default, tuple) else str
-        kind = int if f == "eval_episodes" else kind
+        kind = int if f == "eval_episodes" else _flag if isinstance(default, bool) else kind
         ap.add_argument(f"--{f}", type=kind, default=default)
     args = vars(ap.parse_args(argv))
     if isinstance(args["models"], str):
