@@ -6,7 +6,9 @@ checkpoint folder ends in `HFValidationError: Repo id must be in the form 'repo_
 LeRobot's parser cannot be changed from a plugin, but `lerobot-eval` and `lerobot-train` import
 the plugins (lerobot_policy_surfer) before they parse, so the plugin runs `check_command_line()`:
 for those two programs a `--policy.path` that is neither a folder nor a valid repo id exits
-with one line naming the folder and the checkpoints that do exist nearby.
+with one line naming the folder and the checkpoints that do exist nearby. `lerobot-eval` of a
+checkpoint that reads the hand camera on `--env.type=seawave` without `--env.wrist_camera=true`
+exits naming the flag (LeRobot would fail mid-rollout with `KeyError: 'observation.images.wrist'`).
 """
 
 from __future__ import annotations
@@ -67,6 +69,26 @@ def policy_path_problem(value: str) -> str | None:
     return msg + (f"; found: {', '.join(near)}" if near else "")
 
 
+def wrist_camera_problem(argv: list[str]) -> str | None:
+    """A SeaWave evaluation of a checkpoint that reads observation.images.wrist, hand camera off."""
+    import json
+
+    if "seawave" not in _flag_values(argv, "--env.type"):
+        return None
+    if any(v.lower() in ("true", "1") for v in _flag_values(argv, "--env.wrist_camera")):
+        return None
+    for value in _flag_values(argv, "--policy.path"):
+        cfg = Path(value).expanduser() / "config.json"
+        try:
+            features = json.loads(cfg.read_text()).get("input_features") or {}
+        except (OSError, ValueError):
+            continue  # a Hub id or an unreadable folder: nothing to say here
+        if "observation.images.wrist" in features:
+            return (f"{value} reads observation.images.wrist (the hand camera); add --env.wrist_camera=true "
+                    "(SeaWave renders it only when asked)")
+    return None
+
+
 def check_command_line(argv: list[str] | None = None, prog: str | None = None) -> None:
     argv = sys.argv if argv is None else argv
     prog = prog or (Path(argv[0]).name if argv else "")
@@ -77,3 +99,7 @@ def check_command_line(argv: list[str] | None = None, prog: str | None = None) -
         if problem:
             print(f"{prog}: error: {problem}", file=sys.stderr)
             raise SystemExit(2)
+    problem = wrist_camera_problem(argv[1:]) if prog == "lerobot-eval" else None
+    if problem:
+        print(f"{prog}: error: {problem}", file=sys.stderr)
+        raise SystemExit(2)

@@ -203,6 +203,23 @@ def test_policy_path_problems(tmp_path, monkeypatch):
     check_command_line(["pytest", "--policy.path=no/such/deep/folder"])  # only LeRobot's programs
 
 
+def test_lerobot_eval_of_a_hand_camera_checkpoint_needs_the_hand_camera(tmp_path):
+    ckpt = tmp_path / "pretrained_model"
+    ckpt.mkdir()
+    feats = {"observation.images.front": {}, "observation.images.wrist": {}, "observation.state": {}}
+    (ckpt / "config.json").write_text(json.dumps({"type": "surfer", "input_features": feats}))
+    argv = ["lerobot-eval", f"--policy.path={ckpt}", "--env.type=seawave", "--env.task=level_1"]
+    p = subprocess.run([str(BIN / "lerobot-eval"), *argv[1:]], capture_output=True, text=True, timeout=300,
+                       check=False)
+    assert p.returncode == 2
+    assert "--env.wrist_camera=true" in p.stderr and "Traceback" not in p.stderr
+    check_command_line(argv + ["--env.wrist_camera=true"])  # asked for: fine
+    front_only = dict(feats)
+    del front_only["observation.images.wrist"]
+    (ckpt / "config.json").write_text(json.dumps({"type": "surfer", "input_features": front_only}))
+    check_command_line(argv)  # a front-camera checkpoint needs nothing
+
+
 def test_lerobot_eval_names_a_missing_checkpoint_folder(tmp_path):
     p = subprocess.run([str(BIN / "lerobot-eval"), "--policy.path=outputs/train/surfer/checkpoints/last/pretrained_model",
                         "--env.type=seawave", "--env.task=level_1"], cwd=tmp_path, capture_output=True, text=True,

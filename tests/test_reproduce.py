@@ -105,8 +105,8 @@ def test_pipeline_plans_every_model_with_the_same_data_and_budget():
 
 
 def test_wrist_camera_flag_reaches_the_generator():
-    off = {j.name: j for j in build_jobs(ReproConfig(output_dir="/tmp/x"))}["generate"].command
-    on = {j.name: j for j in build_jobs(ReproConfig(output_dir="/tmp/x", wrist_camera=True))}["generate"].command
+    off = {j.name: j for j in build_jobs(ReproConfig(output_dir="/tmp/x", wrist_camera=False))}["generate"].command
+    on = {j.name: j for j in build_jobs(ReproConfig(output_dir="/tmp/x"))}["generate"].command  # the default
     assert "--wrist_camera=false" in off and "--wrist_camera=true" in on
 
 

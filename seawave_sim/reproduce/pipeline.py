@@ -48,7 +48,7 @@ class ReproConfig:
     publish_dir: str | None = None  # where RESULTS.md and its figures go (make reproduce: docs)
     episodes: int = 2000  # demonstrations, levels 1-4
     image_size: int = 96
-    wrist_camera: bool = False  # also record (and let the policies see) the hand camera
+    wrist_camera: bool = True  # also record (and let the policies see) the hand camera: the CPU recipe needs it
     steps: int = 4000
     batch_size: int = 32
     checkpoints: int = 4  # saved per run; the learning curve evaluates each
