@@ -5,7 +5,7 @@
 Generates a small dataset with seawave-generate into a temporary folder (or reads --root), then
 times (wall clock, and CPU time of the process with all its threads: steadier on a shared
 machine), per backend, (a) training-style random access: `ds[i]` at random frames with the
-surfer_cpu preset's frame window (t-2, t-1, t, t+1) and (b) decoding every frame of every episode
+frame window (t-2, t-1, t, t+1) of surfer_cpu before series F and (b) decoding every frame of every episode
 in order. Prints medians over repeats and writes outputs/bench_decode.json (or --output).
 Also checks that both backends return the same pixels.
 """
@@ -23,7 +23,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 os.environ.setdefault("SVT_LOG", "1")
 
 KEY = "observation.images.front"
-WINDOW = [-0.2, -0.1, 0.0, 0.1]  # surfer_cpu: n_obs_steps=3 plus the next frame, at 10 fps
+WINDOW = [-0.2, -0.1, 0.0, 0.1]  # n_obs_steps=3 plus the next frame at 10 fps (surfer_cpu before series F)
 
 
 def make_dataset(root: Path, episodes: int, image_size: int) -> None:
