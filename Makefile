@@ -32,9 +32,9 @@ test: $(STAMP) $(DECODER)
 demo: $(STAMP) $(DECODER)
 	$(PY) -m seawave_sim.demo
 
-# The CPU-scale reproduction of the paper's tables (about 2.5 h on 2 cores; resumes when rerun):
+# The CPU-scale reproduction of the paper's tables (about 1.5-2 h on 2 cores; resumes when rerun):
 # docs/RESULTS.md and docs/results/. Options: `.venv/bin/python -m seawave_sim.reproduce.pipeline --help`.
-reproduce: $(STAMP)
+reproduce: $(STAMP) $(DECODER)
 	$(PY) -m seawave_sim.reproduce.pipeline --publish_dir=docs
 
 contact-sheet: $(STAMP)

@@ -116,3 +116,14 @@ def test_bad_options_fail_before_any_work(tmp_path, capsys):
     with pytest.raises(SystemExit):  # argparse names the bad value
         main([f"--output_dir={tmp_path}", "--wrist_camera=maybe"])
     assert "expected true or false" in capsys.readouterr().err
+
+
+def test_training_runs_are_queued_longest_first_before_the_evaluations():
+    jobs = build_jobs(ReproConfig(output_dir="/tmp/x"))
+    names = [j.name for j in jobs]
+    trains = [n for n in names if n.startswith("train_")]
+    assert trains[0] == "train_act" and trains[-1] == "train_surfer_no_sp"
+    assert max(names.index(t) for t in trains) < min(names.index(n) for n in names if n.startswith(("bench_", "curve_")))
+    default = {j.name: j for j in jobs}["bench_surfer"].command
+    full = {j.name: j for j in build_jobs(ReproConfig(output_dir="/tmp/x", eval_episodes=0))}["bench_surfer"].command
+    assert "--n_episodes=32" in default and not any(a.startswith("--n_episodes") for a in full)

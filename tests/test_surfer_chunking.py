@@ -71,6 +71,24 @@ def test_select_action_runs_the_model_once_per_n_action_steps():
     assert len(policy._frames) == cfg.n_obs_steps  # the history still advances every step
 
 
+def test_one_frame_history_encodes_only_the_frames_it_predicts_from():
+    policy, cfg, meta = _policy(n_obs_steps=1, use_scene_prediction=False, chunk_size=4, n_action_steps=3)
+    batch, _, _ = tiny_batch(cfg, meta, batch_size=2, indices=[0, 1])
+    images, state = batch[IMG], batch[STATE]
+    images, state = (images[:, -1] if images.ndim == 5 else images), (state[:, -1] if state.ndim == 3 else state)
+    frames = [images[i : i + 1] for i in range(2)]
+    base = {STATE: state[:1], TOKENS: batch[TOKENS][:1], MASK: batch[MASK][:1]}
+    encoded = []
+    policy.model.backbone.register_forward_hook(lambda *a: encoded.append(1))
+    policy.reset()
+    steps = [dict(base, **{IMG: frames[t // 3 % 2]}) for t in range(6)]  # the frame changes at the chunk boundary
+    actions = [policy.select_action(obs) for obs in steps]
+    assert len(encoded) == 2  # one CNN pass per chunk, not per step
+    # ...and each chunk comes from the frame seen when it was predicted
+    torch.testing.assert_close(actions[3], policy.predict_action_chunk(steps[3])[:, 0])
+    assert not torch.allclose(actions[0], actions[3])
+
+
 def _blob(x: int, size: int = 64) -> torch.Tensor:
     img = torch.full((1, 3, size, size), 0.3)
     img[..., 24:32, x : x + 8] = 0.9

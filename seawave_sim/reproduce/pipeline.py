@@ -1,7 +1,13 @@
 """The reproduction's stages as jobs: generate -> train 5 models -> evaluate 8 policies -> report.
 
     make reproduce                       # = python -m seawave_sim.reproduce.pipeline --publish_dir=docs
-    python -m seawave_sim.reproduce.pipeline --output_dir=outputs/reproduce --episodes=2000 --steps=4000
+    python -m seawave_sim.reproduce.pipeline --output_dir=outputs/reproduce --episodes=2000 --steps=8000 \
+        --eval_episodes=0                # a longer run: more data and steps, the full protocol
+
+The defaults fit about 1.5-2 hours on a 2-core machine: 1000 demonstrations, 2400 steps per model,
+the first 32 protocol episodes of every level and robustness scenario (the same episodes for every
+policy; `--eval_episodes=0` runs the paper's full 95 per level and 120 per scenario, about 740 per
+policy, which alone takes about 2.5 hours for the eight policies here).
 
 Everything runs on this machine's CPU, two jobs at a time (one core each: a training run is one
 torch thread plus a data-loader worker; an evaluation is one process stepping its envs in turn), so
@@ -38,6 +44,11 @@ MODELS: dict[str, list[str]] = {
     "surfer_text_sp": SURFER + ["--policy.scene_condition=instruction"],
     "act": ["--config_path=configs/act_cpu.json"],
 }
+# Seconds per update at batch 32 with both cameras, one thread, beside another job (docs/EXPERIMENTS.md
+# series F; act: 0.81 measured the same way): the up-front estimate, and longest first in the queue.
+SECONDS_PER_UPDATE = {"surfer": 0.49, "surfer_no_sp": 0.39, "surfer_concat": 0.49, "surfer_text_sp": 0.50,
+                      "act": 0.81}
+EVAL_EPISODES_PER_MIN = 40  # one process stepping two envs beside another job, mostly 100-step failures
 CURVE_MODELS = ("surfer", "act")  # success vs step from their intermediate checkpoints
 BUILTINS = ("expert", "blind", "random")
 
@@ -46,14 +57,14 @@ BUILTINS = ("expert", "blind", "random")
 class ReproConfig:
     output_dir: str = "outputs/reproduce"
     publish_dir: str | None = None  # where RESULTS.md and its figures go (make reproduce: docs)
-    episodes: int = 2000  # demonstrations, levels 1-4
+    episodes: int = 1000  # demonstrations, levels 1-4
     image_size: int = 96
     wrist_camera: bool = True  # also record (and let the policies see) the hand camera: the CPU recipe needs it
-    steps: int = 4000
+    steps: int = 2400
     batch_size: int = 32
-    checkpoints: int = 4  # saved per run; the learning curve evaluates each
-    curve_episodes: int = 12  # per level, for the success-vs-step curve
-    eval_episodes: int | None = None  # per task; None = the paper's 95 per level, 120 per scenario
+    checkpoints: int = 3  # saved per run; the learning curve evaluates each
+    curve_episodes: int = 8  # per level, for the success-vs-step curve
+    eval_episodes: int = 32  # per level and scenario (a prefix of the protocol); 0 = the paper's 95 / 120
     seed: int = 0
     models: tuple[str, ...] = tuple(MODELS)
 
@@ -72,37 +83,45 @@ def _train_job(cfg: ReproConfig, name: str) -> Job:
              f"--seed={1000 + cfg.seed}"]
     cmd = [sys.executable, "-m", "seawave_sim.reproduce.train_or_resume", str(out), "--", *fresh]
     return Job(f"train_{name}", cmd, cores=1, needs=("generate",), env=THREADS,
-               estimate_min=cfg.steps / 2.2 / 60)
+               estimate_min=cfg.steps * SECONDS_PER_UPDATE[name] / 60)
 
 
 def _bench_cmd(cfg: ReproConfig, policies: list[str], out: Path) -> list[str]:
     """The full protocol (or its first --eval_episodes per task), one process stepping two envs."""
     cmd = [str(BIN / "seawave-benchmark"), f"--policies=[{','.join(policies)}]", f"--output_dir={out}",
            f"--image_size={cfg.image_size}", "--batch_size=2", "--use_async_envs=false"]
-    if cfg.eval_episodes:
+    if cfg.eval_episodes:  # 0: the full protocol
         cmd.append(f"--n_episodes={cfg.eval_episodes}")
     return cmd
 
 
+def _eval_min(cfg: ReproConfig, policies: int = 1, per_task: int | None = None, tasks: int = 7) -> float:
+    n = per_task or cfg.eval_episodes or 105  # the full protocol: 740 episodes over 7 tasks
+    return policies * n * tasks / EVAL_EPISODES_PER_MIN
+
+
 def build_jobs(cfg: ReproConfig) -> list[Job]:
+    """Training runs first, longest first, then the evaluations: the two cores stay busy to the end."""
     out = cfg.out
     jobs = [Job("generate", [str(BIN / "seawave-generate"), "--repo_id=local/seawave_reproduce",
                              f"--root={out / 'dataset'}", f"--num_episodes={cfg.episodes}", "--levels=[1,2,3,4]",
                              f"--image_size={cfg.image_size}", "--num_workers=2", f"--seed={cfg.seed}",
                              f"--wrist_camera={str(cfg.wrist_camera).lower()}"],
-                cores=2, env=THREADS, estimate_min=cfg.episodes / 150)]
+                cores=2, env=THREADS, estimate_min=cfg.episodes / 110)]
+    order = sorted(cfg.models, key=lambda m: -SECONDS_PER_UPDATE[m])
+    jobs += [_train_job(cfg, name) for name in order]
     jobs.append(Job("bench_builtins", _bench_cmd(cfg, list(BUILTINS), out / "bench" / "builtins"),
-                    env=THREADS, estimate_min=25))
-    for name in cfg.models:
-        jobs.append(_train_job(cfg, name))
+                    env=THREADS, estimate_min=_eval_min(cfg, policies=3)))
+    for name in order:
         ckpt = out / "train" / name
         jobs.append(Job(f"bench_{name}", _bench_cmd(cfg, [str(ckpt)], out / "bench" / name),
-                        needs=(f"train_{name}",), env=THREADS, estimate_min=12))
+                        needs=(f"train_{name}",), env=THREADS, estimate_min=_eval_min(cfg)))
         if name in CURVE_MODELS:
             jobs.append(Job(f"curve_{name}", [sys.executable, "-m", "seawave_sim.reproduce.curves", str(ckpt),
                                               str(out / "curves" / name), str(cfg.image_size),
                                               str(cfg.curve_episodes)],
-                            needs=(f"train_{name}",), env=THREADS, estimate_min=6))
+                            needs=(f"train_{name}",), env=THREADS,
+                            estimate_min=_eval_min(cfg, cfg.checkpoints, cfg.curve_episodes, tasks=4)))
     merged = [f"bench_{n}" for n in cfg.models] + ["bench_builtins"]
     policies = list(BUILTINS) + [str(out / "train" / n) for n in cfg.models]
     jobs.append(Job("bench_merge", [sys.executable, "-m", "seawave_sim.reproduce.merge", str(out / "bench"),
@@ -126,7 +145,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     for f, default in asdict(ReproConfig()).items():
         kind = type(default) if default is not None and not isinstance(default, tuple) else str
-        kind = int if f == "eval_episodes" else _flag if isinstance(default, bool) else kind
+        kind = _flag if isinstance(default, bool) else kind
         ap.add_argument(f"--{f}", type=kind, default=default)
     args = vars(ap.parse_args(argv))
     if isinstance(args["models"], str):
@@ -136,8 +155,9 @@ def main(argv: list[str] | None = None) -> int:
     if unknown:
         print(f"reproduce: unknown models {sorted(unknown)}; valid: {', '.join(MODELS)}", file=sys.stderr)
         return 2
-    if cfg.episodes < 8 or cfg.steps < cfg.checkpoints or cfg.image_size < 16:
-        print("reproduce: need --episodes >= 8, --steps >= --checkpoints and --image_size >= 16", file=sys.stderr)
+    if cfg.episodes < 8 or cfg.steps < cfg.checkpoints or cfg.image_size < 16 or cfg.eval_episodes < 0:
+        print("reproduce: need --episodes >= 8, --steps >= --checkpoints, --image_size >= 16 and "
+              "--eval_episodes >= 0 (0 = the full protocol)", file=sys.stderr)
         return 2
     for config in ("configs/surfer_cpu.json", "configs/act_cpu.json"):
         if not (REPO / config).is_file():

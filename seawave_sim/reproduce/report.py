@@ -167,12 +167,17 @@ def write_report(cfg, walls: dict[str, float]) -> Path:
     state = out / "state"
     stage_min = {p.stem: float(p.read_text()) / 60 for p in state.glob("*.done")}
     total_wall = walls.get("_total_s")
+    n_level = {t: len(_records(results, "blind" if "blind" in builtins else policies[0], t)) for t in (*LEVELS, *ROBUST)}
+    protocol = ("the full protocol: 95 episodes per level and 120 per robustness scenario" if not cfg.eval_episodes
+                else f"the first {cfg.eval_episodes} protocol episodes of every level and robustness scenario "
+                     f"(the full protocol has 95 and 120)")
+    cameras = "front and hand cameras" if cfg.wrist_camera else "front camera"
     lines = ["# SeaWave reproduction on a 2-core CPU", "",
              f"Produced by `make reproduce` ({time.strftime('%Y-%m-%d')}, {platform.machine()}, "
-             f"{cfg.episodes} demonstrations of levels 1-4 at {cfg.image_size} px, {cfg.steps} training steps "
-             f"at batch {cfg.batch_size} per model, full protocol: 95 episodes per level and 120 per robustness "
-             f"scenario for every policy). Every policy meets the same episodes (protocol seed "
-             f"{results['protocol']['protocol_seed']}). Cells: success % [95% Wilson interval].", ""]
+             f"{cfg.episodes} demonstrations of levels 1-4 at {cfg.image_size} px ({cameras}), {cfg.steps} "
+             f"training steps at batch {cfg.batch_size} per model, {protocol}, for every policy). Every policy "
+             f"meets the same episodes (protocol seed {results['protocol']['protocol_seed']}). "
+             "Cells: success % [95% Wilson interval].", ""]
     if total_wall:
         lines += [f"Wall time here: {total_wall / 3600:.2f} h.", ""]
     lines += ["The paper's rows come from the paper's own simulator, objects, instructions and camera "
@@ -185,11 +190,12 @@ def write_report(cfg, walls: dict[str, float]) -> Path:
                   *robust_table(results, policies, rule), ""]
     main = labels.get("surfer")
     if main:
-        lines += ["## Does each part of Surfer help? (clean success, levels 1-4 pooled, 380 episodes each)", "",
+        pooled = sum(n_level[t] for t in LEVELS)
+        lines += [f"## Does each part of Surfer help? (clean success, levels 1-4 pooled, {pooled} episodes each)", "",
                   "| comparison | difference (points) [95% Newcombe interval] |", "|---|---|"]
         ref = [r for t in LEVELS for r in _records(results, main, t)]
-        for other in ("surfer_no_sp", "surfer_concat", "surfer_text_sp", "act"):
-            lab = labels.get(other)
+        for other in ("surfer_no_sp", "surfer_concat", "surfer_text_sp", "act", "blind"):
+            lab = labels.get(other, other if other in builtins else None)
             if not lab:
                 continue
             recs = [r for t in LEVELS for r in _records(results, lab, t)]
@@ -205,7 +211,9 @@ def write_report(cfg, walls: dict[str, float]) -> Path:
               "## How it was made", "", "```bash", "make reproduce   # = the command below",
               f".venv/bin/python -m seawave_sim.reproduce.pipeline --output_dir={cfg.output_dir} "
               f"--episodes={cfg.episodes} --image_size={cfg.image_size} --steps={cfg.steps} "
-              f"--batch_size={cfg.batch_size} --seed={cfg.seed} --publish_dir=docs", "```", "",
+              f"--batch_size={cfg.batch_size} --checkpoints={cfg.checkpoints} --curve_episodes={cfg.curve_episodes} "
+              f"--eval_episodes={cfg.eval_episodes} --wrist_camera={str(cfg.wrist_camera).lower()} "
+              f"--seed={cfg.seed} --publish_dir=docs", "```", "",
               "Each stage's exact command is in `outputs/reproduce/logs/<stage>.log`; they are:", ""]
     from seawave_sim.reproduce.pipeline import build_jobs
 
