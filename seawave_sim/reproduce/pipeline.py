@@ -4,7 +4,7 @@
     python -m seawave_sim.reproduce.pipeline --output_dir=outputs/reproduce --episodes=2000 --steps=8000 \
         --eval_episodes=0                # a longer run: more data and steps, the full protocol
 
-The defaults fit about 1.5-2 hours on a 2-core machine: 1000 demonstrations, 2400 steps per model,
+The defaults fit about 1.5-2 hours on a 2-core machine: 1000 demonstrations, 3000 steps per model,
 the first 32 protocol episodes of every level and robustness scenario (the same episodes for every
 policy; `--eval_episodes=0` runs the paper's full 95 per level and 120 per scenario, about 740 per
 policy, which alone takes about 2.5 hours for the eight policies here).
@@ -60,7 +60,7 @@ class ReproConfig:
     episodes: int = 1000  # demonstrations, levels 1-4
     image_size: int = 96
     wrist_camera: bool = True  # also record (and let the policies see) the hand camera: the CPU recipe needs it
-    steps: int = 2400
+    steps: int = 3000
     batch_size: int = 32
     checkpoints: int = 3  # saved per run; the learning curve evaluates each
     curve_episodes: int = 8  # per level, for the success-vs-step curve
