@@ -93,11 +93,13 @@ def test_newcombe_interval_brackets_the_difference():
 
 
 def test_pipeline_plans_every_model_with_the_same_data_and_budget():
-    cfg = ReproConfig(output_dir="/tmp/x", steps=400, batch_size=16)
+    cfg = ReproConfig(output_dir="/tmp/x", steps=400, act_steps=120, batch_size=16)
     jobs = {j.name: j for j in build_jobs(cfg)}
     for m in MODELS:
         cmd = jobs[f"train_{m}"].command
-        assert "--steps=400" in cmd and "--batch_size=16" in cmd and "--dataset.repo_id=local/seawave_reproduce" in cmd
+        steps = 120 if m == "act" else 400  # ACT: the same training time, fewer of its 4x dearer steps
+        assert f"--steps={steps}" in cmd and f"--save_freq={steps // 3}" in cmd
+        assert "--batch_size=16" in cmd and "--dataset.repo_id=local/seawave_reproduce" in cmd
         assert jobs[f"bench_{m}"].needs == (f"train_{m}",)
         assert jobs[f"train_{m}"].env["OMP_NUM_THREADS"] == "1"
     assert set(jobs["bench_merge"].needs) == {f"bench_{m}" for m in MODELS} | {"bench_builtins"}

@@ -4,7 +4,8 @@
     python -m seawave_sim.reproduce.pipeline --output_dir=outputs/reproduce --episodes=2000 --steps=8000 \
         --eval_episodes=0                # a longer run: more data and steps, the full protocol
 
-The defaults fit about 1.5-2 hours on a 2-core machine: 1000 demonstrations, 3000 steps per model,
+The defaults fit about 1.5-2 hours on a 2-core machine: 1000 demonstrations, 3000 steps per Surfer
+model and 900 for ACT (the same ~30 minutes of training: its ResNet-18 costs 4x per step here),
 the first 32 protocol episodes of every level and robustness scenario (the same episodes for every
 policy; `--eval_episodes=0` runs the paper's full 95 per level and 120 per scenario, about 740 per
 policy, which alone takes about 2.5 hours for the eight policies here).
@@ -45,9 +46,10 @@ MODELS: dict[str, list[str]] = {
     "act": ["--config_path=configs/act_cpu.json"],
 }
 # Seconds per update at batch 32 with both cameras, one thread, beside another job (docs/EXPERIMENTS.md
-# series F; act: 0.81 measured the same way): the up-front estimate, and longest first in the queue.
-SECONDS_PER_UPDATE = {"surfer": 0.49, "surfer_no_sp": 0.39, "surfer_concat": 0.49, "surfer_text_sp": 0.50,
-                      "act": 0.81}
+# series F and R): the up-front estimate, and longest first in the queue. ACT's ResNet-18 on two 96 px
+# cameras costs 4x Surfer's small CNN (0.81 s with the front camera alone).
+SECONDS_PER_UPDATE = {"surfer": 0.49, "surfer_no_sp": 0.39, "surfer_concat": 0.49, "surfer_text_sp": 0.52,
+                      "act": 2.0}
 EVAL_EPISODES_PER_MIN = 40  # one process stepping two envs beside another job, mostly 100-step failures
 CURVE_MODELS = ("surfer", "act")  # success vs step from their intermediate checkpoints
 BUILTINS = ("expert", "blind", "random")
@@ -61,6 +63,7 @@ class ReproConfig:
     image_size: int = 96
     wrist_camera: bool = True  # also record (and let the policies see) the hand camera: the CPU recipe needs it
     steps: int = 3000
+    act_steps: int = 900  # ACT's budget in the same training time (about 30 min; 3000 steps would take 100)
     batch_size: int = 32
     checkpoints: int = 3  # saved per run; the learning curve evaluates each
     curve_episodes: int = 8  # per level, for the success-vs-step curve
@@ -73,17 +76,22 @@ class ReproConfig:
         return Path(self.output_dir).resolve()
 
 
+def steps_of(cfg: ReproConfig, name: str) -> int:
+    return cfg.act_steps if name == "act" else cfg.steps
+
+
 def _train_job(cfg: ReproConfig, name: str) -> Job:
     out = cfg.out / "train" / name
-    save_freq = max(1, cfg.steps // cfg.checkpoints)
+    steps = steps_of(cfg, name)
+    save_freq = max(1, steps // cfg.checkpoints)
     fresh = [str(BIN / "lerobot-train"), *MODELS[name], "--dataset.repo_id=local/seawave_reproduce",
              f"--dataset.root={cfg.out / 'dataset'}", f"--output_dir={out}", f"--job_name={name}",
-             f"--steps={cfg.steps}", f"--batch_size={cfg.batch_size}", f"--save_freq={save_freq}",
+             f"--steps={steps}", f"--batch_size={cfg.batch_size}", f"--save_freq={save_freq}",
              "--log_freq=50", "--num_workers=1", "--policy.push_to_hub=false", "--wandb.enable=false",
              f"--seed={1000 + cfg.seed}"]
     cmd = [sys.executable, "-m", "seawave_sim.reproduce.train_or_resume", str(out), "--", *fresh]
     return Job(f"train_{name}", cmd, cores=1, needs=("generate",), env=THREADS,
-               estimate_min=cfg.steps * SECONDS_PER_UPDATE[name] / 60)
+               estimate_min=steps * SECONDS_PER_UPDATE[name] / 60)
 
 
 def _bench_cmd(cfg: ReproConfig, policies: list[str], out: Path) -> list[str]:
@@ -155,8 +163,8 @@ def main(argv: list[str] | None = None) -> int:
     if unknown:
         print(f"reproduce: unknown models {sorted(unknown)}; valid: {', '.join(MODELS)}", file=sys.stderr)
         return 2
-    if cfg.episodes < 8 or cfg.steps < cfg.checkpoints or cfg.image_size < 16 or cfg.eval_episodes < 0:
-        print("reproduce: need --episodes >= 8, --steps >= --checkpoints, --image_size >= 16 and "
+    if cfg.episodes < 8 or min(cfg.steps, cfg.act_steps) < cfg.checkpoints or cfg.image_size < 16 or cfg.eval_episodes < 0:
+        print("reproduce: need --episodes >= 8, --steps and --act_steps >= --checkpoints, --image_size >= 16 and "
               "--eval_episodes >= 0 (0 = the full protocol)", file=sys.stderr)
         return 2
     for config in ("configs/surfer_cpu.json", "configs/act_cpu.json"):

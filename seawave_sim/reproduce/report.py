@@ -175,7 +175,8 @@ def write_report(cfg, walls: dict[str, float]) -> Path:
     lines = ["# SeaWave reproduction on a 2-core CPU", "",
              f"Produced by `make reproduce` ({time.strftime('%Y-%m-%d')}, {platform.machine()}, "
              f"{cfg.episodes} demonstrations of levels 1-4 at {cfg.image_size} px ({cameras}), {cfg.steps} "
-             f"training steps at batch {cfg.batch_size} per model, {protocol}, for every policy). Every policy "
+             f"training steps at batch {cfg.batch_size} per Surfer model and {cfg.act_steps} for ACT (about the "
+             f"same training time), {protocol}, for every policy). Every policy "
              f"meets the same episodes (protocol seed {results['protocol']['protocol_seed']}). "
              "Cells: success % [95% Wilson interval].", ""]
     if total_wall:
@@ -211,7 +212,7 @@ def write_report(cfg, walls: dict[str, float]) -> Path:
               "## How it was made", "", "```bash", "make reproduce   # = the command below",
               f".venv/bin/python -m seawave_sim.reproduce.pipeline --output_dir={cfg.output_dir} "
               f"--episodes={cfg.episodes} --image_size={cfg.image_size} --steps={cfg.steps} "
-              f"--batch_size={cfg.batch_size} --checkpoints={cfg.checkpoints} --curve_episodes={cfg.curve_episodes} "
+              f"--act_steps={cfg.act_steps} --batch_size={cfg.batch_size} --checkpoints={cfg.checkpoints} --curve_episodes={cfg.curve_episodes} "
               f"--eval_episodes={cfg.eval_episodes} --wrist_camera={str(cfg.wrist_camera).lower()} "
               f"--seed={cfg.seed} --publish_dir=docs", "```", "",
               "Each stage's exact command is in `outputs/reproduce/logs/<stage>.log`; they are:", ""]
