@@ -84,6 +84,15 @@ def test_losses_are_parsed_from_lerobot_train_logs_and_resumes_overwrite():
     assert curves["loss_scene"] == [(50, 0.6), (1000, 0.1)]
 
 
+def test_steps_past_1000_come_from_the_progress_bar_not_the_rounded_log():
+    log = ("Training:  35%|###       | 1050/3000 [09:39<18:46,  1.73step/s]INFO ... step:1K loss_act:0.58\r"
+           "Training:  37%|###       | 1100/3000 [10:05<17:10,  1.84step/s]INFO ... step:1K loss_act:0.55\n")
+    assert parse_losses(log)["loss_act"] == [(1050, 0.58), (1100, 0.55)]  # not one point at 1000
+    resumed = ("\n$ lerobot-train ...\nruns/x: resuming from step 1000\n"
+               "Training:   2%|#         | 50/2000 [00:35<18:26,  1.76step/s]INFO ... step:1K loss_act:0.5\n")
+    assert parse_losses(log + resumed)["loss_act"] == [(1050, 0.5), (1100, 0.55)]  # its bar counts from 1000
+
+
 def test_newcombe_interval_brackets_the_difference():
     d, lo, hi = newcombe(60, 95, 40, 95)
     assert d == pytest.approx(20 / 95)

@@ -16,6 +16,8 @@ import sys
 from pathlib import Path
 
 LOG_LINE = re.compile(r"step:(\d+[KMB]?)\b.*")
+RESUMED = re.compile(r"resuming from step (\d+)")  # seawave_sim.reproduce.train_or_resume
+BAR_STEP = re.compile(r"\|\s*(\d+)/\d+ \[")  # tqdm's exact count, printed just before the log line
 NUM = {"K": 1e3, "M": 1e6, "B": 1e9}
 
 
@@ -25,14 +27,21 @@ def checkpoints(train_dir: Path) -> list[Path]:
 
 def parse_losses(log_text: str, keys=("loss", "loss_act", "loss_scene")) -> dict[str, list[tuple[int, float]]]:
     """(step, value) per key from lerobot-train's periodic log lines ("step:200 ... loss_act:0.41 ...").
-    A resumed run logs again from its checkpoint: later lines for a step replace earlier ones."""
+    A resumed run logs again from its checkpoint: later lines for a step replace earlier ones. LeRobot
+    rounds the logged step from 1000 on ("step:2K" for 2000-2999), so the progress bar's count on the
+    same terminal line is used where there is one."""
     out: dict[str, dict[int, float]] = {k: {} for k in keys}
-    for line in log_text.splitlines():
+    offset = 0  # a resumed run's bar counts from its checkpoint (train_or_resume logs which one)
+    for line in log_text.replace("\r", "\n").splitlines():
+        resumed = RESUMED.search(line)
+        if resumed or "$ " in line[:2]:  # "$ <command>": the runner starts a (re)run
+            offset = int(resumed.group(1)) if resumed else 0
+            continue
         m = LOG_LINE.search(line)
         if not m:
             continue
-        tok = m.group(1)
-        step = int(float(tok[:-1]) * NUM[tok[-1]]) if tok[-1] in NUM else int(tok)
+        tok, bar = m.group(1), BAR_STEP.search(line[: m.start()])
+        step = offset + int(bar.group(1)) if bar else int(float(tok[:-1]) * NUM[tok[-1]]) if tok[-1] in NUM else int(tok)
         for k in keys:
             v = re.search(rf"\b{k}:([-0-9.e+]+)", line)
             if v:

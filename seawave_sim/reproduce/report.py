@@ -94,14 +94,12 @@ def plot_losses(logs: dict[str, str], path: Path) -> None:
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.6))
-    for name, text in logs.items():
+    for i, (name, text) in enumerate(logs.items()):
         curves = parse_losses(text)
-        if "loss_act" in curves:
-            s, v = zip(*curves["loss_act"])
-            axes[0].plot(s, v, label=name)
-        if "loss_scene" in curves:
-            s, v = zip(*curves["loss_scene"])
-            axes[1].plot(s, v, label=name)
+        for ax, key in zip(axes, ("loss_act", "loss_scene")):
+            if key in curves:
+                s, v = zip(*curves[key])
+                ax.plot(s, v, label=name, color=f"C{i}")  # one colour per model in both panels
     for ax, title in zip(axes, ("loss_act (action prediction)", "loss_scene (scene prediction)")):
         ax.set_title(title)
         ax.set_xlabel("training step")
