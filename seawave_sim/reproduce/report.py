@@ -16,6 +16,9 @@ LEVELS = ("level_1", "level_2", "level_3", "level_4")
 ROBUST = ("seen", "unseen_background", "changing_lights", "distractors")
 ROBUST_NAMES = {"seen": "Seen", "unseen_background": "Unseen backgrounds", "changing_lights": "Changing lights",
                 "distractors": "Distractors"}
+# RESULTS.md's command blocks are what the run did, not a test to run (tests/doc_blocks.py markers)
+DOC_TEST_SKIP = ('<!-- test: skip="the reproduction itself: about 2 hours on 2 cores" '
+                 'check=".venv/bin/python -m seawave_sim.reproduce.pipeline --help" -->')
 RULES = {"success": "clean success (the target did what was asked and nothing else was disturbed)",
          "paper_success": "the paper's rule (the target condition of paper Table \"skills\" only)"}
 
@@ -207,20 +210,21 @@ def write_report(cfg, walls: dict[str, float]) -> Path:
         lines += [f"Success vs training step: the first {cfg.curve_episodes} protocol episodes of each level "
                   "for every saved checkpoint.", "", "![success vs step](results/success_vs_step.png)", ""]
     lines += ["## Bar chart", "", "![results](results/results.png)", "",
-              "## How it was made", "", "```bash", "make reproduce   # = the command below",
+              "## How it was made", "", DOC_TEST_SKIP, "```bash", "make reproduce   # = the command below",
               f".venv/bin/python -m seawave_sim.reproduce.pipeline --output_dir={cfg.output_dir} "
               f"--episodes={cfg.episodes} --image_size={cfg.image_size} --steps={cfg.steps} "
-              f"--act_steps={cfg.act_steps} --batch_size={cfg.batch_size} --checkpoints={cfg.checkpoints} --curve_episodes={cfg.curve_episodes} "
-              f"--eval_episodes={cfg.eval_episodes} --wrist_camera={str(cfg.wrist_camera).lower()} "
-              f"--seed={cfg.seed} --publish_dir=docs", "```", "",
-              "Each stage's exact command is in `outputs/reproduce/logs/<stage>.log`; they are:", ""]
-    from seawave_sim.reproduce.pipeline import build_jobs
+              f"--act_steps={cfg.act_steps} --batch_size={cfg.batch_size} --checkpoints={cfg.checkpoints} "
+              f"--curve_episodes={cfg.curve_episodes} --eval_episodes={cfg.eval_episodes} "
+              f"--wrist_camera={str(cfg.wrist_camera).lower()} --seed={cfg.seed} --publish_dir=docs", "```", "",
+              "The stages it ran, with their wall times (their logs: `outputs/reproduce/logs/<stage>.log`):", "",
+              DOC_TEST_SKIP, "```bash"]
+    from seawave_sim.reproduce.pipeline import REPO, build_jobs
 
     for job in build_jobs(cfg):
         if job.command:
             took = f" ({stage_min[job.name]:.1f} min)" if job.name in stage_min else ""
-            lines.append(f"* `{job.name}`{took}: `{' '.join(job.command)}`")
-    lines.append("")
+            lines += [f"# {job.name}{took}", " ".join(job.command).replace(f"{REPO}/", "")]
+    lines += ["```", ""]
     (report / "RESULTS.md").write_text("\n".join(lines), encoding="utf-8")
     summary = {p: {t: dict(zip(("clean", "paper", "n"), (*[rate(_records(results, p, t), r)[0] for r in RULES],
                                                           len(_records(results, p, t)))))
