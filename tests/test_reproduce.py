@@ -138,3 +138,12 @@ def test_training_runs_are_queued_longest_first_before_the_evaluations():
     default = {j.name: j for j in jobs}["bench_surfer"].command
     full = {j.name: j for j in build_jobs(ReproConfig(output_dir="/tmp/x", eval_episodes=0))}["bench_surfer"].command
     assert "--n_episodes=32" in default and not any(a.startswith("--n_episodes") for a in full)
+
+
+@pytest.mark.parametrize("module", ["train_or_resume", "curves", "merge"])
+def test_stage_helpers_answer_help(module, capsys):
+    import importlib
+
+    main_of = importlib.import_module(f"seawave_sim.reproduce.{module}").main
+    assert main_of(["--help"]) == 0 and f"python -m seawave_sim.reproduce.{module}" in capsys.readouterr().out
+    assert main_of([]) == 2  # no arguments: usage on stderr, an error

@@ -51,6 +51,9 @@ def parse_losses(log_text: str, keys=("loss", "loss_act", "loss_scene")) -> dict
 
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] in (["--help"], ["-h"]):
+        print(__doc__)
+        return 0
     if len(argv) != 4:
         print(__doc__, file=sys.stderr)
         return 2
