@@ -101,8 +101,9 @@ class SurferPolicy(PreTrainedPolicy):
     @torch.no_grad()
     def select_action(self, batch: dict[str, Tensor]) -> Tensor:
         """One action per call. Every call adds the frame and state to the k-step history (the first
-        one repeated after reset; with k=1 only the calls that predict encode their frame); a new chunk is predicted when the last one's first
-        `n_action_steps` actions have been executed (every call with the paper's single-step head)."""
+        one repeated after reset; with k=1 only the calls that predict encode their frame); a new chunk
+        is predicted when the last one's first `n_action_steps` actions have been executed (every call
+        with the paper's single-step head)."""
         self.eval()
         if self.config.n_obs_steps == 1 and self._action_queue and self._predicted_scene is None:
             return self._action_queue.popleft()  # a one-frame history needs no frame until the next chunk

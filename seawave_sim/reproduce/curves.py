@@ -34,7 +34,7 @@ def parse_losses(log_text: str, keys=("loss", "loss_act", "loss_scene")) -> dict
     offset = 0  # a resumed run's bar counts from its checkpoint (train_or_resume logs which one)
     for line in log_text.replace("\r", "\n").splitlines():
         resumed = RESUMED.search(line)
-        if resumed or "$ " in line[:2]:  # "$ <command>": the runner starts a (re)run
+        if resumed or line.startswith("$ "):  # "$ <command>": the runner starts a (re)run
             offset = int(resumed.group(1)) if resumed else 0
             continue
         m = LOG_LINE.search(line)

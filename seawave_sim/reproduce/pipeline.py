@@ -163,7 +163,8 @@ def main(argv: list[str] | None = None) -> int:
     if unknown:
         print(f"reproduce: unknown models {sorted(unknown)}; valid: {', '.join(MODELS)}", file=sys.stderr)
         return 2
-    if cfg.episodes < 8 or min(cfg.steps, cfg.act_steps) < cfg.checkpoints or cfg.image_size < 16 or cfg.eval_episodes < 0:
+    if (cfg.episodes < 8 or min(cfg.steps, cfg.act_steps) < cfg.checkpoints or cfg.image_size < 16
+            or cfg.eval_episodes < 0):
         print("reproduce: need --episodes >= 8, --steps and --act_steps >= --checkpoints, --image_size >= 16 and "
               "--eval_episodes >= 0 (0 = the full protocol)", file=sys.stderr)
         return 2

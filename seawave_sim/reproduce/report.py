@@ -168,7 +168,6 @@ def write_report(cfg, walls: dict[str, float]) -> Path:
     state = out / "state"
     stage_min = {p.stem: float(p.read_text()) / 60 for p in state.glob("*.done")}
     total_wall = walls.get("_total_s")
-    n_level = {t: len(_records(results, "blind" if "blind" in builtins else policies[0], t)) for t in (*LEVELS, *ROBUST)}
     protocol = ("the full protocol: 95 episodes per level and 120 per robustness scenario" if not cfg.eval_episodes
                 else f"the first {cfg.eval_episodes} protocol episodes of every level and robustness scenario "
                      f"(the full protocol has 95 and 120)")
@@ -192,10 +191,9 @@ def write_report(cfg, walls: dict[str, float]) -> Path:
                   *robust_table(results, policies, rule), ""]
     main = labels.get("surfer")
     if main:
-        pooled = sum(n_level[t] for t in LEVELS)
-        lines += [f"## Does each part of Surfer help? (clean success, levels 1-4 pooled, {pooled} episodes each)", "",
-                  "| comparison | difference (points) [95% Newcombe interval] |", "|---|---|"]
         ref = [r for t in LEVELS for r in _records(results, main, t)]
+        lines += [f"## Does each part of Surfer help? (clean success, levels 1-4 pooled, {len(ref)} episodes each)", "",
+                  "| comparison | difference (points) [95% Newcombe interval] |", "|---|---|"]
         for other in ("surfer_no_sp", "surfer_concat", "surfer_text_sp", "act", "blind"):
             lab = labels.get(other, other if other in builtins else None)
             if not lab:
