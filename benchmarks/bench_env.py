@@ -1,4 +1,4 @@
-"""Env throughput on one core: env.step with one camera, physics alone, rendering alone.
+"""Env throughput on one core: env.step with one camera, physics alone, rendering alone, reset.
 
     MUJOCO_GL=egl python benchmarks/bench_env.py [--image_size 224] [--repeats 5] [--output F]
 
@@ -43,6 +43,10 @@ def bench(image_size: int, steps: int) -> dict:
     for _ in range(200):
         sim.controller.apply(np.zeros(7))
     ik_s = (time.perf_counter() - t0) / 200
+    t0 = time.perf_counter()
+    for k in range(1, 6):  # a new scene each: compile, settle, first frame (renderer set-up included)
+        env.reset(seed=k)
+    reset_s = (time.perf_counter() - t0) / 5
     env.close()
     return {
         "env_steps_per_s": 1 / step_s,
@@ -50,6 +54,7 @@ def bench(image_size: int, steps: int) -> dict:
         "substeps_per_env_step": sim.n_substeps,
         "render_frames_per_s": 1 / render_s,
         "ik_solves_per_s": 1 / ik_s,
+        "reset_ms": 1e3 * reset_s,
     }
 
 

@@ -104,7 +104,8 @@ class SurferPolicy(PreTrainedPolicy):
         one repeated after reset; with k=1 only the calls that predict encode their frame); a new chunk
         is predicted when the last one's first `n_action_steps` actions have been executed (every call
         with the paper's single-step head)."""
-        self.eval()
+        if self.training:  # eval() walks every submodule: not on every env step
+            self.eval()
         if self.config.n_obs_steps == 1 and self._action_queue and self._predicted_scene is None:
             return self._action_queue.popleft()  # a one-frame history needs no frame until the next chunk
         frame = self.model.tokenize_frames([batch[k] for k in self.image_keys])

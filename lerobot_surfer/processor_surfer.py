@@ -58,8 +58,13 @@ class SurferTokenizerProcessorStep(TokenizerProcessorStep):
         return self.input_tokenizer
 
     def _tokenize_text(self, text):
-        self._ensure_tokenizer()
-        return super()._tokenize_text(text)
+        # evaluation asks for the same instructions at every env step: keep the last answer
+        key = (text,) if isinstance(text, str) else tuple(text)
+        cached = getattr(self, "_last_tokens", None)
+        if cached is None or cached[0] != key:
+            self._ensure_tokenizer()
+            cached = self._last_tokens = (key, super()._tokenize_text(text))
+        return {k: v.clone() for k, v in cached[1].items()}
 
     def state_dict(self) -> dict[str, torch.Tensor]:
         tok = self._ensure_tokenizer()
@@ -78,6 +83,7 @@ class SurferTokenizerProcessorStep(TokenizerProcessorStep):
             for name, data in files.items():
                 (Path(tmp) / name).write_bytes(data.numpy().tobytes())
             self.input_tokenizer = AutoTokenizer.from_pretrained(tmp)
+        self._last_tokens = None
 
 
 TOKENIZER_STATE_PREFIX = "tokenizer_file."

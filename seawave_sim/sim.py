@@ -9,6 +9,7 @@ from seawave_sim import robot
 from seawave_sim.builder import BuiltScene, build_scene
 from seawave_sim.catalog import load_catalog
 from seawave_sim.control import EndEffectorController
+from seawave_sim.rendering import SceneRenderer
 from seawave_sim.scene import SceneSpec
 from seawave_sim.shapes import template_dims
 
@@ -47,7 +48,7 @@ class Simulation:
         self.gripper_bodies = {m.body("panda_hand").id, *self.fingers}
         self.table_body = m.body("table").id
         self._geoms = [np.arange(m.body_geomadr[b], m.body_geomadr[b] + m.body_geomnum[b]) for b in self.body_ids]
-        self._renderers: dict[tuple[int, int], mujoco.Renderer] = {}
+        self._renderers: dict[tuple[int, int], SceneRenderer] = {}
         self.skill_state: dict = {}  # per-episode memory of skills whose success depends on history
         # called every MONITOR_EVERY substeps while set (a skill that must see what happens between
         # control steps, e.g. a drop, installs one); None keeps stepping in one call
@@ -87,7 +88,8 @@ class Simulation:
 
     def warning_counts(self) -> dict[str, int]:
         """MuJoCo's warning counters that are non-zero (instabilities, full contact buffers, ...)."""
-        return {mujoco.mjtWarning(k).name: int(w.number) for k, w in enumerate(self.data.warning) if w.number}
+        counts = self.data.warning.number  # one array read: this runs every control step
+        return {mujoco.mjtWarning(k).name: int(counts[k]) for k in np.flatnonzero(counts)}
 
     def step_physics(self, n: int) -> None:
         # MuJoCo resets the state itself when it meets a bad qpos/qvel/qacc; a warning counter
@@ -186,9 +188,8 @@ class Simulation:
         h = height or self.spec.camera.height
         r = self._renderers.get((w, h))
         if r is None:
-            r = self._renderers[(w, h)] = mujoco.Renderer(self.model, height=h, width=w)
-        r.update_scene(self.data, camera=camera)
-        return r.render()
+            r = self._renderers[(w, h)] = SceneRenderer(self.model, w, h)
+        return r.render(self.data, camera)
 
     def close(self) -> None:
         for r in self._renderers.values():

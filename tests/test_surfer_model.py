@@ -218,3 +218,19 @@ def test_save_then_load_gives_identical_outputs(tmp_path):
     loaded.reset()
     for obs, obs2 in zip(steps[:4], steps2[:4], strict=True):
         torch.testing.assert_close(post(policy.select_action(obs)), post2(loaded.select_action(obs2)), rtol=0, atol=0)
+
+
+def test_tokenizer_reuses_the_last_answer_without_sharing_tensors():
+    from lerobot_surfer.processor_surfer import SurferTokenizerProcessorStep
+
+    cfg, _ = tiny_config()
+    step = SurferTokenizerProcessorStep(tokenizer_name=cfg.text_model_name, max_length=16)
+    a = step._tokenize_text(["pick up the apple", "open the door"])
+    a["input_ids"].zero_()  # a caller changing its copy must not change the next answer
+    b = step._tokenize_text(["pick up the apple", "open the door"])
+    assert b["input_ids"].abs().sum() > 0
+    fresh = step.input_tokenizer(["pick up the apple", "open the door"], max_length=16, truncation=True,
+                                 padding="max_length", padding_side="right", return_tensors="pt")
+    assert torch.equal(b["input_ids"], fresh["input_ids"])
+    c = step._tokenize_text(["open the door", "pick up the apple"])  # a new batch of texts: tokenised anew
+    assert torch.equal(c["input_ids"][0], b["input_ids"][1]) and torch.equal(c["input_ids"][1], b["input_ids"][0])

@@ -13,6 +13,7 @@ error, MuJoCo warnings, what was disturbed), read from the frozen sub-envs after
 from __future__ import annotations
 
 import json
+import multiprocessing
 import time
 from pathlib import Path
 
@@ -33,6 +34,9 @@ def load_records(path: Path) -> list[dict]:
         except json.JSONDecodeError:
             continue  # a line cut short by a kill: that episode simply reruns
     return out
+
+
+WORKER_MODULES = ["seawave_sim.env", "seawave_sim.benchmark.policies", "seawave_sim.benchmark.runner"]
 
 
 def make_driver_env(flat: list[EpisodeSpec], env_kwargs: dict, protocol_seed: int):
@@ -71,6 +75,9 @@ class EpisodePool:
                 # forkserver (as LeRobot's own lazy async env), not fork: once this process has
                 # rendered (a sync run, a test session) a forked worker inherits Mesa llvmpipe's
                 # locks and can hang in its first render
+                # the fork server imports what a worker needs once; each worker forks from it
+                # ready (measured: workers up 8.5 -> 6.5 s, BENCHMARKS.md)
+                multiprocessing.get_context("forkserver").set_forkserver_preload(WORKER_MODULES)
                 self._vec = gym.vector.AsyncVectorEnv(fns, context="forkserver")
             else:
                 self._vec = gym.vector.SyncVectorEnv(fns)
