@@ -147,3 +147,16 @@ def test_stage_helpers_answer_help(module, capsys):
     main_of = importlib.import_module(f"seawave_sim.reproduce.{module}").main
     assert main_of(["--help"]) == 0 and f"python -m seawave_sim.reproduce.{module}" in capsys.readouterr().out
     assert main_of([]) == 2  # no arguments: usage on stderr, an error
+
+
+def test_act_action_loss_is_drawn_in_the_loss_plot(tmp_path, monkeypatch):
+    import matplotlib.axes
+
+    from seawave_sim.reproduce import report
+
+    drawn = []
+    monkeypatch.setattr(matplotlib.axes.Axes, "plot", lambda ax, x, y, **kw: drawn.append((kw["label"], list(y))))
+    logs = {"surfer": "INFO ... step:50 loss:1.5 loss_act:0.9 loss_scene:0.6\n",
+            "act": "INFO ... step:50 loss:0.53 l1_loss:0.41 kld_loss:0.01\nINFO ... step:100 l1_loss:0.35\n"}
+    report.plot_losses(logs, tmp_path / "losses.png")
+    assert ("act (L1, not MSE)", [0.41, 0.35]) in drawn and ("surfer", [0.9]) in drawn

@@ -98,7 +98,10 @@ def plot_losses(logs: dict[str, str], path: Path) -> None:
 
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.6))
     for i, (name, text) in enumerate(logs.items()):
-        curves = parse_losses(text)
+        curves = parse_losses(text, keys=("loss_act", "loss_scene", "l1_loss"))
+        if "loss_act" not in curves and "l1_loss" in curves:  # ACT logs its action loss as l1_loss
+            s, v = zip(*curves["l1_loss"])
+            axes[0].plot(s, v, label=f"{name} (L1, not MSE)", color=f"C{i}", linestyle="--")
         for ax, key in zip(axes, ("loss_act", "loss_scene")):
             if key in curves:
                 s, v = zip(*curves[key])
