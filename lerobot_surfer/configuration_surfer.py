@@ -63,6 +63,10 @@ class SurferConfig(PreTrainedConfig):
             normalisation, in training and inference), e.g. (0, 1) hides the gripper's x-y: the
             expert's motion from the one fixed start pose is predictable from where the arm already
             is, a shortcut that lets a policy ignore where the image says the target is.
+        cameras: the cameras the policy reads, by name ("front", "wrist" for
+            observation.images.<name>); empty reads every camera of the dataset (paper: one). Fewer
+            cameras means fewer CNN passes per step: the hand camera alone sees the whole workspace
+            from SeaWave's ready pose and is half the image cost of front + hand.
         vision_tower_config / text_tower_config: the transformers config (dict) of the pretrained
             towers, recorded when they are first loaded and saved with checkpoints, so that loading
             a checkpoint builds the towers from it (the checkpoint's own weights then fill them)
@@ -120,6 +124,7 @@ class SurferConfig(PreTrainedConfig):
     random_shift_pad: int = 0
     state_noise_std: float = 0.0
     state_mask_dims: tuple[int, ...] = ()
+    cameras: list[str] = field(default_factory=list)
     state_hidden_dim: int = 128
     vision_tower_config: dict | None = None
     text_tower_config: dict | None = None
@@ -229,6 +234,8 @@ class SurferConfig(PreTrainedConfig):
         return CosineAnnealingWithWarmupSchedulerConfig(num_warmup_steps=self.scheduler_warmup_steps)
 
     def validate_features(self) -> None:
+        if self.cameras:
+            self._select_cameras()
         if not self.image_features:
             raise ValueError(
                 "Surfer needs at least one image input ('observation.images.<camera>'); "
@@ -250,6 +257,18 @@ class SurferConfig(PreTrainedConfig):
             raise ValueError("Surfer needs a 1-D 'action' output.")
         if self.action_feature.type is not FeatureType.ACTION:
             raise ValueError("'action' must be an ACTION feature.")
+
+    def _select_cameras(self) -> None:
+        """Keep only the named cameras' image inputs (the dataset may hold more)."""
+        prefix = "observation.images."
+        have = [k[len(prefix):] for k, ft in (self.input_features or {}).items()
+                if ft.type is FeatureType.VISUAL and k.startswith(prefix)]
+        unknown = [c for c in self.cameras if c not in have]
+        if unknown:
+            raise ValueError(f"`cameras` {list(self.cameras)} must name cameras of the input features; "
+                             f"available: {have}")
+        self.input_features = {k: ft for k, ft in self.input_features.items()
+                               if ft.type is not FeatureType.VISUAL or k[len(prefix):] in self.cameras}
 
     @property
     def observation_delta_indices(self) -> list[int]:

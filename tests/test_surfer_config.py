@@ -7,6 +7,7 @@ import draccus
 import pytest
 from lerobot.configs import PreTrainedConfig
 from lerobot.configs.train import TrainPipelineConfig
+from lerobot.configs.types import FeatureType
 
 import lerobot_surfer  # noqa: F401  registers "surfer"
 from lerobot_surfer.configuration_surfer import SurferConfig
@@ -49,6 +50,29 @@ def test_validate_features_requires_an_image_and_state():
     cfg = SurferConfig(device="cpu")
     with pytest.raises(ValueError, match="observation.images"):
         cfg.validate_features()
+
+
+def _two_camera_features():
+    from lerobot.configs.types import PolicyFeature
+
+    img = PolicyFeature(type=FeatureType.VISUAL, shape=(3, 32, 32))
+    return {"observation.images.front": img, "observation.images.wrist": img,
+            "observation.state": PolicyFeature(type=FeatureType.STATE, shape=(7,))}
+
+
+def test_cameras_selects_the_image_inputs_and_names_the_available_ones():
+    from lerobot.configs.types import PolicyFeature
+
+    action = {"action": PolicyFeature(type=FeatureType.ACTION, shape=(7,))}
+    cfg = SurferConfig(device="cpu", cameras=("wrist",), input_features=_two_camera_features(),
+                       output_features=action)
+    cfg.validate_features()
+    assert list(cfg.image_features) == ["observation.images.wrist"]
+    assert "observation.state" in cfg.input_features
+    assert len(SurferConfig(device="cpu", input_features=_two_camera_features()).image_features) == 2
+    bad = SurferConfig(device="cpu", cameras=("side",), input_features=_two_camera_features())
+    with pytest.raises(ValueError, match=r"available: \['front', 'wrist'\]"):
+        bad.validate_features()
 
 
 def test_delta_indices_cover_history_and_next_frame():
