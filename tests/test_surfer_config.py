@@ -7,7 +7,7 @@ import draccus
 import pytest
 from lerobot.configs import PreTrainedConfig
 from lerobot.configs.train import TrainPipelineConfig
-from lerobot.configs.types import FeatureType
+from lerobot.configs.types import FeatureType, PolicyFeature
 
 import lerobot_surfer  # noqa: F401  registers "surfer"
 from lerobot_surfer.configuration_surfer import SurferConfig
@@ -53,16 +53,12 @@ def test_validate_features_requires_an_image_and_state():
 
 
 def _two_camera_features():
-    from lerobot.configs.types import PolicyFeature
-
     img = PolicyFeature(type=FeatureType.VISUAL, shape=(3, 32, 32))
     return {"observation.images.front": img, "observation.images.wrist": img,
             "observation.state": PolicyFeature(type=FeatureType.STATE, shape=(7,))}
 
 
 def test_cameras_selects_the_image_inputs_and_names_the_available_ones():
-    from lerobot.configs.types import PolicyFeature
-
     action = {"action": PolicyFeature(type=FeatureType.ACTION, shape=(7,))}
     cfg = SurferConfig(device="cpu", cameras=("wrist",), input_features=_two_camera_features(),
                        output_features=action)
