@@ -2,6 +2,9 @@
 
 Observation: {"pixels": {"front": HxWx3 uint8 (+ "wrist" if enabled)}, "agent_pos": float32[7]},
 the layout LeRobot's `preprocess_observation` maps to observation.images.* / observation.state.
+Each camera is rendered only when asked for (`front_camera`, `wrist_camera`): rendering is most of
+a step's cost on a CPU, and a policy that reads one camera (or a built-in that reads none) need not
+pay for the other. Cameras never touch the physics: the same episode plays the same either way.
 Action: float32[7] end-effector deltas + gripper command (see seawave_sim/control.py).
 Episodes end on (clean) success (terminated), on a physics failure (terminated,
 info["physics_error"]) or at the time limit (truncated). info["is_success"] is clean success (the
@@ -48,6 +51,7 @@ class SeaWaveEnv(gym.Env):
         episode_specs: Sequence[EpisodeSpec] | None = None,
         object_set: str = DEFAULT_OBJECT_SET,
         wrist_camera: bool = False,
+        front_camera: bool = True,
         render_mode: str = "rgb_array",
         seed: int | None = None,
         split: str = "test",
@@ -72,7 +76,7 @@ class SeaWaveEnv(gym.Env):
             raise SpecError(f"no level-{level} {split} instructions for skills {list(self.skills)} in the library")
         self.level, self.variant, self.object_set = level, variant, object_set
         self.image_size = int(image_size)
-        self.wrist_camera = wrist_camera
+        self.wrist_camera, self.front_camera = bool(wrist_camera), bool(front_camera)
         self.render_mode = render_mode
         self._max_episode_steps = int(episode_length)  # read by LeRobot's rollout via env.call
         self.episode_specs = list(episode_specs) if episode_specs else None
@@ -80,9 +84,8 @@ class SeaWaveEnv(gym.Env):
         self._base_seed = seed
         self._episode_counter = 0
 
-        cams = {"front": gym.spaces.Box(0, 255, (self.image_size, self.image_size, 3), np.uint8)}
-        if wrist_camera:
-            cams["wrist"] = gym.spaces.Box(0, 255, (self.image_size, self.image_size, 3), np.uint8)
+        image = gym.spaces.Box(0, 255, (self.image_size, self.image_size, 3), np.uint8)
+        cams = {name: image for name in self.cameras}
         self.observation_space = gym.spaces.Dict(
             {
                 "pixels": gym.spaces.Dict(cams),
@@ -190,9 +193,7 @@ class SeaWaveEnv(gym.Env):
 
     def _obs(self):
         if self._obs_cache is None:
-            pixels = {"front": self.sim.render("front", self.image_size, self.image_size)}
-            if self.wrist_camera:
-                pixels["wrist"] = self.sim.render("wrist", self.image_size, self.image_size)
+            pixels = {name: self.sim.render(name, self.image_size, self.image_size) for name in self.cameras}
             self._obs_cache = {"pixels": pixels, "agent_pos": self.sim.controller.state()}
         return self._obs_cache
 
@@ -200,8 +201,17 @@ class SeaWaveEnv(gym.Env):
         return {"is_success": bool(self._success), "paper_success": bool(self._paper),
                 "skill": self.episode.skill, "level": self.episode.level}
 
+    @property
+    def cameras(self) -> tuple[str, ...]:
+        """The cameras each observation renders, in observation order."""
+        return tuple(n for n, on in (("front", self.front_camera), ("wrist", self.wrist_camera)) if on)
+
     def render(self):
-        return self._obs()["pixels"]["front"] if self.sim is not None else None
+        """The front view (rendered on demand, e.g. for a rollout video, when observations lack it)."""
+        if self.sim is None:
+            return None
+        pixels = self._obs()["pixels"]
+        return pixels["front"] if "front" in pixels else self.sim.render("front", self.image_size, self.image_size)
 
     def scripted_expert(self):
         """The privileged-state expert for the current episode (an object with .act() and .done)."""

@@ -8,7 +8,8 @@ the plugins (lerobot_policy_surfer) before they parse, so the plugin runs `check
 for those two programs a `--policy.path` that is neither a folder nor a valid repo id exits
 with one line naming the folder and the checkpoints that do exist nearby. `lerobot-eval` of a
 checkpoint that reads the hand camera on `--env.type=seawave` without `--env.wrist_camera=true`
-exits naming the flag (LeRobot would fail mid-rollout with `KeyError: 'observation.images.wrist'`).
+exits naming the flag (LeRobot would fail mid-rollout with `KeyError: 'observation.images.wrist'`);
+so does one that reads the front camera with `--env.front_camera=false`.
 """
 
 from __future__ import annotations
@@ -69,23 +70,31 @@ def policy_path_problem(value: str) -> str | None:
     return msg + (f"; found: {', '.join(near)}" if near else "")
 
 
-def wrist_camera_problem(argv: list[str]) -> str | None:
-    """A SeaWave evaluation of a checkpoint that reads observation.images.wrist, hand camera off."""
+# camera -> (its --env flag, whether SeaWave renders it unless told otherwise)
+CAMERA_FLAGS = {"front": ("--env.front_camera", True), "wrist": ("--env.wrist_camera", False)}
+
+
+def camera_problem(argv: list[str]) -> str | None:
+    """A SeaWave evaluation of a checkpoint that reads a camera the env was told not to render."""
     import json
 
     if "seawave" not in _flag_values(argv, "--env.type"):
         return None
-    if any(v.lower() in ("true", "1") for v in _flag_values(argv, "--env.wrist_camera")):
-        return None
+    rendered = {}
+    for name, (flag, default) in CAMERA_FLAGS.items():
+        values = _flag_values(argv, flag)
+        rendered[name] = values[-1].lower() in ("true", "1") if values else default
     for value in _flag_values(argv, "--policy.path"):
         cfg = Path(value).expanduser() / "config.json"
         try:
             features = json.loads(cfg.read_text()).get("input_features") or {}
         except (OSError, ValueError):
             continue  # a Hub id or an unreadable folder: nothing to say here
-        if "observation.images.wrist" in features:
-            return (f"{value} reads observation.images.wrist (the hand camera); add --env.wrist_camera=true "
-                    "(SeaWave renders it only when asked)")
+        for name, (flag, _) in CAMERA_FLAGS.items():
+            if f"observation.images.{name}" in features and not rendered[name]:
+                what = "the hand camera" if name == "wrist" else "the front camera"
+                return (f"{value} reads observation.images.{name} ({what}); add {flag}=true "
+                        "(SeaWave renders a camera only when asked)")
     return None
 
 
@@ -99,7 +108,7 @@ def check_command_line(argv: list[str] | None = None, prog: str | None = None) -
         if problem:
             print(f"{prog}: error: {problem}", file=sys.stderr)
             raise SystemExit(2)
-    problem = wrist_camera_problem(argv[1:]) if prog == "lerobot-eval" else None
+    problem = camera_problem(argv[1:]) if prog == "lerobot-eval" else None
     if problem:
         print(f"{prog}: error: {problem}", file=sys.stderr)
         raise SystemExit(2)

@@ -42,6 +42,7 @@ class SeaWaveEnvConfig(EnvConfig):
     image_size: int = 224
     skills: list[str] | None = None  # default: all 8
     wrist_camera: bool = False
+    front_camera: bool = True  # false: render only the hand camera (a policy that reads only it)
     episode_specs: str | None = None  # JSONL file of episode specs (see README)
     object_set: str = "paper_train"
     seed: int | None = None
@@ -63,16 +64,12 @@ class SeaWaveEnvConfig(EnvConfig):
         self.features = {
             ACTION: PolicyFeature(type=FeatureType.ACTION, shape=(7,)),
             "agent_pos": PolicyFeature(type=FeatureType.STATE, shape=(7,)),
-            "pixels/front": PolicyFeature(type=FeatureType.VISUAL, shape=(h, w, 3)),
         }
-        self.features_map = {
-            ACTION: ACTION,
-            "agent_pos": OBS_STATE,
-            "pixels/front": f"{OBS_IMAGES}.front",
-        }
-        if self.wrist_camera:
-            self.features["pixels/wrist"] = PolicyFeature(type=FeatureType.VISUAL, shape=(h, w, 3))
-            self.features_map["pixels/wrist"] = f"{OBS_IMAGES}.wrist"
+        self.features_map = {ACTION: ACTION, "agent_pos": OBS_STATE}
+        for name, on in (("front", self.front_camera), ("wrist", self.wrist_camera)):
+            if on:
+                self.features[f"pixels/{name}"] = PolicyFeature(type=FeatureType.VISUAL, shape=(h, w, 3))
+                self.features_map[f"pixels/{name}"] = f"{OBS_IMAGES}.{name}"
 
     @property
     def gym_kwargs(self) -> dict:
@@ -82,6 +79,7 @@ class SeaWaveEnvConfig(EnvConfig):
             episode_length=self.episode_length,
             object_set=self.object_set,
             wrist_camera=self.wrist_camera,
+            front_camera=self.front_camera,
             split=self.split,
             instruction_library=self.instruction_library,
         )

@@ -218,6 +218,11 @@ def test_lerobot_eval_of_a_hand_camera_checkpoint_needs_the_hand_camera(tmp_path
     del front_only["observation.images.wrist"]
     (ckpt / "config.json").write_text(json.dumps({"type": "surfer", "input_features": front_only}))
     check_command_line(argv)  # a front-camera checkpoint needs nothing
+    with pytest.raises(SystemExit):  # ... but the front camera
+        check_command_line(argv + ["--env.front_camera=false"])
+    hand_only = {"observation.images.wrist": {}, "observation.state": {}}
+    (ckpt / "config.json").write_text(json.dumps({"type": "surfer", "input_features": hand_only}))
+    check_command_line(argv + ["--env.wrist_camera=true", "--env.front_camera=false"])
 
 
 def test_lerobot_eval_names_a_missing_checkpoint_folder(tmp_path):

@@ -90,8 +90,51 @@ def test_benchmark_turns_the_wrist_camera_on_for_checkpoints_that_read_it(tmp_pa
     assert cfg.wrist_camera is True
     cfg = BenchmarkConfig(policies=[front], **common)
     prepare(cfg)
-    assert cfg.wrist_camera is False
+    assert cfg.wrist_camera is False and cfg.front_camera is True
+    hand = _checkpoint(tmp_path, ["wrist"])  # reads only the hand camera: the front one is not rendered
+    cfg = BenchmarkConfig(policies=[hand, "expert"], **common)
+    prepare(cfg)
+    assert (cfg.front_camera, cfg.wrist_camera) == (False, True)
+    cfg = BenchmarkConfig(policies=["expert", "random"], **common)  # the built-ins look at nothing
+    prepare(cfg)
+    assert (cfg.front_camera, cfg.wrist_camera) == (False, False)
+    with pytest.raises(SpecError, match="front_camera=false"):
+        prepare(BenchmarkConfig(policies=[front], front_camera=False, **common))
     with pytest.raises(SpecError, match="wrist_camera=false"):
         prepare(BenchmarkConfig(policies=[wrist], wrist_camera=False, **common))
     with pytest.raises(SpecError, match="front and wrist"):
         prepare(BenchmarkConfig(policies=[_checkpoint(tmp_path, ["side"])], **common))
+
+
+def test_cameras_not_asked_for_are_not_rendered_and_never_change_the_episode():
+    """Front + hand, hand only, and none: the same episode under the same actions gives the same
+    physics state and the same hand-camera pixels; a camera left out is absent from observations
+    (and from the observation space), and render() still shows the front view."""
+    from seawave_sim.env import SeaWaveEnv
+
+    envs = [SeaWaveEnv(level=1, image_size=32, skills=["pick"], wrist_camera=w, front_camera=f)
+            for f, w in ((True, True), (False, True), (False, False))]
+    actions = np.random.default_rng(0).uniform(-1, 1, (6, 7)).astype(np.float32)
+    traces = []
+    for env in envs:
+        obs, _ = env.reset(seed=3)
+        trace = [(obs["agent_pos"].copy(), {k: v.copy() for k, v in obs["pixels"].items()})]
+        for a in actions:
+            obs = env.step(a)[0]
+            trace.append((obs["agent_pos"].copy(), {k: v.copy() for k, v in obs["pixels"].items()}))
+        traces.append((trace, env.sim.data.qpos.copy()))
+    assert list(envs[0].observation_space["pixels"].spaces) == ["front", "wrist"]
+    assert list(envs[1].observation_space["pixels"].spaces) == ["wrist"]
+    assert list(envs[2].observation_space["pixels"].spaces) == []
+    (both, q_both), (hand, q_hand), (none, q_none) = traces
+    np.testing.assert_array_equal(q_both, q_hand)
+    np.testing.assert_array_equal(q_both, q_none)
+    for (s0, p0), (s1, p1), (s2, p2) in zip(both, hand, none):
+        np.testing.assert_array_equal(s0, s1)
+        np.testing.assert_array_equal(s0, s2)
+        assert set(p1) == {"wrist"} and p2 == {}
+        np.testing.assert_array_equal(p0["wrist"], p1["wrist"])
+    np.testing.assert_array_equal(envs[1].render(), both[-1][1]["front"])
+    np.testing.assert_array_equal(envs[0].render(), both[-1][1]["front"])
+    for env in envs:
+        env.close()

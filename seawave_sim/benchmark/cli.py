@@ -48,7 +48,8 @@ class BenchmarkConfig:
     batch_size: int = 2  # sub-envs per vector env (one per core is the sweet spot on CPU)
     use_async_envs: bool = True  # LeRobot's choice: AsyncVectorEnv when batch_size > 1
     image_size: int = 224
-    wrist_camera: bool | None = None  # render the hand camera too; default: when a checkpoint reads observation.images.wrist
+    wrist_camera: bool | None = None  # render the hand camera; default: when a checkpoint reads observation.images.wrist
+    front_camera: bool | None = None  # render the front camera; default: when a checkpoint reads observation.images.front
     episode_length: int = 100
     skills: list[str] | None = None
     object_set: str = "paper_train"
@@ -95,11 +96,14 @@ def prepare(cfg: BenchmarkConfig) -> tuple[list[str], list[str], dict]:
     unknown = {s: c for s, c in cameras.items() if set(c) - {"front", "wrist"}}
     if unknown:
         raise SpecError(f"policies read cameras SeaWave does not have (it has front and wrist): {unknown}")
-    readers = [s for s, c in cameras.items() if "wrist" in c]
-    if cfg.wrist_camera is False and readers:
-        raise SpecError(f"--wrist_camera=false, but {readers} read observation.images.wrist; drop the flag "
-                        "(it defaults to on for such checkpoints)")
-    cfg.wrist_camera = bool(readers) if cfg.wrist_camera is None else cfg.wrist_camera  # recorded in results.json
+    for name in ("front", "wrist"):  # render what some policy reads, and only that (the built-ins read none)
+        readers = [s for s, c in cameras.items() if name in c]
+        flag = f"{name}_camera"
+        if getattr(cfg, flag) is False and readers:
+            raise SpecError(f"--{flag}=false, but {readers} read observation.images.{name}; drop the flag "
+                            "(it defaults to on for such checkpoints)")
+        if getattr(cfg, flag) is None:
+            setattr(cfg, flag, bool(readers))  # recorded in results.json
     for s in cfg.skills or ():
         check_choice("skill", s, SKILLS)
     if cfg.n_episodes is not None and cfg.n_episodes < 1:
@@ -140,9 +144,11 @@ def run(cfg: BenchmarkConfig) -> dict:
     from seawave_sim.lerobot_env import SeaWaveEnvConfig
 
     env_cfg = SeaWaveEnvConfig(task=tasks[0], image_size=cfg.image_size, episode_length=cfg.episode_length,
-                               skills=cfg.skills, object_set=cfg.object_set, wrist_camera=cfg.wrist_camera)
+                               skills=cfg.skills, object_set=cfg.object_set, wrist_camera=cfg.wrist_camera,
+                               front_camera=cfg.front_camera)
     env_kwargs = dict(image_size=cfg.image_size, episode_length=cfg.episode_length, object_set=cfg.object_set,
-                      instruction_library=cfg.instructions, wrist_camera=cfg.wrist_camera)
+                      instruction_library=cfg.instructions, wrist_camera=cfg.wrist_camera,
+                      front_camera=cfg.front_camera)
     records_path = out / "episodes.jsonl"
     all_eps: dict[str, dict[str, list[dict]]] = {}
     t0 = time.time()
