@@ -80,6 +80,11 @@ class SurferConfig(PreTrainedConfig):
         chunk_size: actions predicted per step, a_t..a_{t+chunk_size-1} (1 = the paper's single-step
             head; ACT and Diffusion Policy show that predicting chunks curbs compounding errors).
         n_action_steps: actions of each predicted chunk executed before predicting again (<= chunk_size).
+        temporal_ensemble_coeff: None, or ACT's temporal ensembling (LeRobot's ACTTemporalEnsembler):
+            a chunk is predicted at every step and the action executed is the exponentially weighted
+            mean of every chunk's prediction for this step, weights exp(-coeff * i) with i = 0 for the
+            oldest (ACT's 0.01). Inference only: a checkpoint can be evaluated with or without it.
+            Needs n_action_steps = 1.
         action_head: "continuous" (MSE, as the paper states) or "discrete" (n_action_bins bins per
             dimension over [-action_bin_limit, action_bin_limit] in normalised units, cross-entropy,
             as the original release).
@@ -143,6 +148,7 @@ class SurferConfig(PreTrainedConfig):
     # Action head.
     chunk_size: int = 1
     n_action_steps: int = 1
+    temporal_ensemble_coeff: float | None = None
     action_head: str = "continuous"
     n_action_bins: int = 256
     action_bin_limit: float = 3.0
@@ -185,6 +191,11 @@ class SurferConfig(PreTrainedConfig):
             raise ValueError(
                 f"`n_action_steps` ({self.n_action_steps}) must be <= `chunk_size` ({self.chunk_size}): "
                 "a policy can only execute actions it predicted."
+            )
+        if self.temporal_ensemble_coeff is not None and self.n_action_steps != 1:
+            raise ValueError(
+                f"`temporal_ensemble_coeff` averages a new chunk at every step, so `n_action_steps` must be 1, "
+                f"got {self.n_action_steps} (as ACT requires)."
             )
         if self.n_scene_layers is not None and self.n_scene_layers < 1:
             raise ValueError(f"`n_scene_layers` must be >= 1 or None, got {self.n_scene_layers}.")

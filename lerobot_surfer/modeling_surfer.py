@@ -16,6 +16,7 @@ import torch
 import torch.nn.functional as F  # noqa: N812
 from torch import Tensor, nn
 
+from lerobot.policies.act.modeling_act import ACTTemporalEnsembler
 from lerobot.policies.pretrained import PreTrainedPolicy
 from lerobot.utils.constants import ACTION, OBS_LANGUAGE_ATTENTION_MASK, OBS_LANGUAGE_TOKENS, OBS_STATE
 
@@ -76,6 +77,9 @@ class SurferPolicy(PreTrainedPolicy):
         self._action_queue: deque[Tensor] = deque(maxlen=self.config.n_action_steps)
         self._predicted_scene: Tensor | None = None
         self.last_scene_error: Tensor | None = None
+        self._ensembler = None
+        if self.config.temporal_ensemble_coeff is not None:
+            self._ensembler = ACTTemporalEnsembler(self.config.temporal_ensemble_coeff, self.config.chunk_size)
 
     def update(self):
         """Called by lerobot-train after each optimiser step: move the EMA target encoder."""
@@ -125,8 +129,10 @@ class SurferPolicy(PreTrainedPolicy):
             head_out = self.model.predict_action(frames, states, text)
             if self.config.use_scene_prediction and self.config.predict_scene_at_inference:
                 self._predicted_scene = self.model.predict_scene(frames, head_out, text)
-            chunk = self.model.action_head.decode(head_out)[:, : self.config.n_action_steps]
-            self._action_queue.extend(chunk.transpose(0, 1))
+            chunk = self.model.action_head.decode(head_out)
+            if self._ensembler is not None:  # every step predicts; execute the weighted mean
+                return self._ensembler.update(chunk)
+            self._action_queue.extend(chunk[:, : self.config.n_action_steps].transpose(0, 1))
         return self._action_queue.popleft()
 
     def _episode_instruction(self, batch: dict[str, Tensor]) -> Tensor:

@@ -71,6 +71,31 @@ def test_select_action_runs_the_model_once_per_n_action_steps():
     assert len(policy._frames) == cfg.n_obs_steps  # the history still advances every step
 
 
+def test_temporal_ensembling_averages_every_chunks_prediction_for_the_step():
+    """ACT's temporal ensembling: a chunk at every step; the action for step t is the weighted mean
+    of what each earlier chunk predicted for t (coefficient 0: the plain mean)."""
+    import pytest
+
+    with pytest.raises(ValueError, match="n_action_steps"):
+        tiny_config(chunk_size=4, n_action_steps=2, temporal_ensemble_coeff=0.01)
+    policy, cfg, meta = _policy(n_obs_steps=1, use_scene_prediction=False, chunk_size=3, n_action_steps=1,
+                                temporal_ensemble_coeff=0.0)
+    batch, _, _ = tiny_batch(cfg, meta, batch_size=3, indices=[0, 4, 8])
+    images, state = batch[IMG], batch[STATE]
+    images, state = (images[:, -1] if images.ndim == 5 else images), (state[:, -1] if state.ndim == 3 else state)
+    steps = [{IMG: images[i : i + 1], STATE: state[i : i + 1], TOKENS: batch[TOKENS][:1], MASK: batch[MASK][:1]}
+             for i in range(3)]  # a different frame each step, so each chunk differs
+    chunks = [policy.predict_action_chunk(obs) for obs in steps]
+    assert not torch.allclose(chunks[0], chunks[1])
+    policy.reset()
+    actions = [policy.select_action(obs) for obs in steps]
+    torch.testing.assert_close(actions[0], chunks[0][:, 0])
+    torch.testing.assert_close(actions[1], (chunks[0][:, 1] + chunks[1][:, 0]) / 2)
+    torch.testing.assert_close(actions[2], (chunks[0][:, 2] + chunks[1][:, 1] + chunks[2][:, 0]) / 3)
+    policy.reset()  # a new episode forgets the old chunks
+    torch.testing.assert_close(policy.select_action(steps[2]), chunks[2][:, 0])
+
+
 def test_one_frame_history_encodes_only_the_frames_it_predicts_from():
     policy, cfg, meta = _policy(n_obs_steps=1, use_scene_prediction=False, chunk_size=4, n_action_steps=3)
     batch, _, _ = tiny_batch(cfg, meta, batch_size=2, indices=[0, 1])
