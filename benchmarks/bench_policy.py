@@ -96,7 +96,7 @@ def median_ms(fn, calls: int) -> float:
     return 1000 * statistics.median(times)
 
 
-def surfer_latency(policy, cfg, calls: int) -> tuple[float, float]:
+def surfer_latency(policy, cfg, calls: int) -> tuple[float, float, float]:
     pre, post = make_surfer_pre_post_processors(cfg, dataset_stats=fake_stats())
     policy.eval()
 
@@ -113,8 +113,9 @@ def surfer_latency(policy, cfg, calls: int) -> tuple[float, float]:
         return step()
 
     first = median_ms(first_step, max(3, calls // 5))
+    predict = median_ms(lambda: policy.predict_action_chunk(pre(obs())), calls)  # a call that runs the model
     policy.reset()
-    return median_ms(step, calls), first
+    return median_ms(step, calls), first, predict
 
 
 def surfer_train_sps(policy, cfg, batch_size: int, steps: int) -> float:
@@ -125,7 +126,8 @@ def surfer_train_sps(policy, cfg, batch_size: int, steps: int) -> float:
         "observation.images.front": torch.rand(batch_size, k + 1, 3, DATASET_IMAGE, DATASET_IMAGE),
         "observation.images.front_is_pad": torch.zeros(batch_size, k + 1, dtype=torch.bool),
         "observation.state": torch.randn(batch_size, k + 1, 7),
-        "action": torch.randn(batch_size, 1, 7), "action_is_pad": torch.zeros(batch_size, 1, dtype=torch.bool),
+        "action": torch.randn(batch_size, cfg.chunk_size, 7),  # a chunk's worth, as LeRobot's dataset gives
+        "action_is_pad": torch.zeros(batch_size, cfg.chunk_size, dtype=torch.bool),
         "observation.language.tokens": tok["observation.language.tokens"].expand(batch_size, -1),
         "observation.language.attention_mask": tok["observation.language.attention_mask"].expand(batch_size, -1),
     }
@@ -183,25 +185,25 @@ def main():
             batch_size = json.loads((CONFIGS / f"{name}.json").read_text())["batch_size"]
             batch_size = min(batch_size, 8 if cfg.vision_encoder == "clip" else 32)
             n_params = sum(p.numel() for p in policy.parameters())
-            lat, first = surfer_latency(policy, cfg, args.calls)
+            lat, first, predict = surfer_latency(policy, cfg, args.calls)
             sps = surfer_train_sps(policy, cfg, batch_size, args.train_steps)
-            q_lat, _ = surfer_latency(policy.quantize_for_cpu_inference(), cfg, args.calls)
+            q_lat, _, _ = surfer_latency(policy.quantize_for_cpu_inference(), cfg, args.calls)
             del policy
             act, act_cfg = act_policy(cfg.image_size)
             act_lat = act_latency(act, act_cfg, cfg.image_size, args.calls)
             act_sps = act_train_sps(act, act_cfg, batch_size, args.train_steps, cfg.image_size)
-            rows.append((name, cfg.image_size, n_params, lat, first, q_lat, sps, batch_size, act_lat, act_sps))
+            rows.append((name, cfg.image_size, n_params, lat, first, predict, q_lat, sps, batch_size, act_lat, act_sps))
             print(f"{name}: params {n_params / 1e6:.1f}M, select_action {lat:.1f} ms (first of episode "
-                  f"{first:.1f} ms, int8 {q_lat:.1f} ms), train {sps:.1f} samples/s @bs{batch_size}; "
+                  f"{first:.1f} ms, a call that predicts {predict:.1f} ms, int8 {q_lat:.1f} ms), train {sps:.1f} samples/s @bs{batch_size}; "
                   f"ACT@{cfg.image_size}px: "
                   f"inference {act_lat:.1f} ms, train {act_sps:.1f} samples/s", flush=True)
 
-    print("\n| preset | model px | params | select_action ms (first of episode) | int8 select_action ms "
-          "| train samples/s (batch) | ACT inference ms | ACT train samples/s | latency Surfer/ACT "
-          "| train speed Surfer/ACT |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
-    for name, size, n, lat, first, q_lat, sps, bs, act_lat, act_sps in rows:
-        print(f"| {name} | {size} | {n / 1e6:.1f}M | {lat:.1f} ({first:.1f}) | {q_lat:.1f} | {sps:.1f} ({bs}) "
+    print("\n| preset | model px | params | select_action ms (first of episode) | a call that predicts ms "
+          "| int8 select_action ms | train samples/s (batch) | ACT inference ms | ACT train samples/s "
+          "| latency Surfer/ACT | train speed Surfer/ACT |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for name, size, n, lat, first, predict, q_lat, sps, bs, act_lat, act_sps in rows:
+        print(f"| {name} | {size} | {n / 1e6:.1f}M | {lat:.1f} ({first:.1f}) | {predict:.1f} | {q_lat:.1f} | {sps:.1f} ({bs}) "
               f"| {act_lat:.1f} | {act_sps:.1f} | {lat / act_lat:.2f} | {sps / act_sps:.2f} |")
 
 

@@ -314,6 +314,9 @@ class SurferModel(nn.Module):
         frames, states, text = self._encode_batch(batch, images)
         head_out = self.predict_action(frames, states, text)
         target_action = batch[ACTION][:, : self.config.chunk_size]  # (B, chunk, A)
+        if target_action.shape[1] != head_out.shape[1]:  # MSE would broadcast one action over the chunk
+            raise ValueError(f"the batch holds {target_action.shape[1]} action steps, chunk_size is "
+                             f"{self.config.chunk_size}: build it with the policy's action_delta_indices")
         if self.action_head.discrete:
             bins = self.action_head.to_bins(target_action)
             per_step = F.cross_entropy(head_out.permute(0, 3, 1, 2), bins, reduction="none").mean(-1)

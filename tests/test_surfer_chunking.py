@@ -36,6 +36,17 @@ def test_chunk_head_predicts_and_is_trained_on_future_actions():
     assert act3[0] > act[0] + 0.1
 
 
+def test_a_batch_with_fewer_action_steps_than_the_chunk_is_refused():
+    """MSE would broadcast one target action over the whole predicted chunk without a word."""
+    import pytest
+
+    policy, cfg, meta = _policy(chunk_size=4, n_action_steps=2)
+    batch, _, _ = tiny_batch(cfg, meta, batch_size=2)
+    short = dict(batch, **{ACTION: batch[ACTION][:, :1], "action_is_pad": batch["action_is_pad"][:, :1]})
+    with pytest.raises(ValueError, match="chunk_size is 4"):
+        policy.forward(short)
+
+
 def test_single_frame_without_scene_prediction_trains_on_the_whole_image():
     """k=1 without scene prediction asks the dataset for one frame, and LeRobot then returns video
     frames without a time axis (B, C, H, W): the loss must see each sample's image, not a slice."""
