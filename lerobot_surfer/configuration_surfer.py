@@ -19,6 +19,7 @@ from lerobot.optim.schedulers import CosineAnnealingWithWarmupSchedulerConfig
 
 VISION_ENCODERS = ("clip", "cnn")
 ACTION_HEADS = ("continuous", "discrete")
+ACTION_LOSSES = ("mse", "l1")
 FUSIONS = ("cross_attention", "concat")
 SCENE_CONDITIONS = ("action", "instruction")
 SCENE_TARGETS = ("ema", "online_stopgrad")
@@ -88,6 +89,8 @@ class SurferConfig(PreTrainedConfig):
         action_head: "continuous" (MSE, as the paper states) or "discrete" (n_action_bins bins per
             dimension over [-action_bin_limit, action_bin_limit] in normalised units, cross-entropy,
             as the original release).
+        action_loss: the continuous head's loss, "mse" (the paper) or "l1" (ACT's: the median of the
+            demonstrations' actions rather than their mean, sharper where they disagree).
         fusion: "cross_attention" (paper) or "concat" (ablation: all modalities in one encoder).
         use_scene_prediction: False is the "no scene prediction" ablation.
         scene_condition: "action" (paper: SP conditioned on A'(t+1)) or "instruction" (ablation).
@@ -150,6 +153,7 @@ class SurferConfig(PreTrainedConfig):
     n_action_steps: int = 1
     temporal_ensemble_coeff: float | None = None
     action_head: str = "continuous"
+    action_loss: str = "mse"
     n_action_bins: int = 256
     action_bin_limit: float = 3.0
 
@@ -173,6 +177,10 @@ class SurferConfig(PreTrainedConfig):
         super().__post_init__()
         _check_choice("vision_encoder", self.vision_encoder, VISION_ENCODERS)
         _check_choice("action_head", self.action_head, ACTION_HEADS)
+        _check_choice("action_loss", self.action_loss, ACTION_LOSSES)
+        if self.action_head == "discrete" and self.action_loss != "mse":
+            raise ValueError(f"`action_loss` applies to the continuous head; the discrete head is trained with "
+                             f"cross-entropy, got action_loss={self.action_loss!r} with action_head='discrete'.")
         _check_choice("fusion", self.fusion, FUSIONS)
         _check_choice("scene_condition", self.scene_condition, SCENE_CONDITIONS)
         _check_choice("scene_target", self.scene_target, SCENE_TARGETS)

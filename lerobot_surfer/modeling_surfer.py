@@ -321,7 +321,8 @@ class SurferModel(nn.Module):
             bins = self.action_head.to_bins(target_action)
             per_step = F.cross_entropy(head_out.permute(0, 3, 1, 2), bins, reduction="none").mean(-1)
         else:
-            per_step = F.mse_loss(head_out, target_action, reduction="none").mean(-1)
+            loss = F.l1_loss if self.config.action_loss == "l1" else F.mse_loss
+            per_step = loss(head_out, target_action, reduction="none").mean(-1)
         if "action_is_pad" in batch:  # actions past the episode end do not count
             valid_steps = (~batch["action_is_pad"][:, : self.config.chunk_size]).float()
         else:

@@ -2,6 +2,7 @@
 
     MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py consistency CKPT DATASET_ROOT EPISODE
     MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py reach CKPT SKILL N IMAGE_SIZE [--trace]
+    MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py stages CKPT SKILL N IMAGE_SIZE [PROTOCOL_SEED]
     OMP_NUM_THREADS=1 python scripts/diagnose_policy.py fit CKPT DATASET_ROOT FIRST_EPISODE N_EPISODES
     MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py direction CKPT N IMAGE_SIZE
     OMP_NUM_THREADS=1 python scripts/diagnose_policy.py grads CKPT DATASET_ROOT
@@ -13,6 +14,11 @@ the actions must agree (else train and eval disagree), and their error against t
 actions says how well the demonstrations are fitted.
 `reach`: the first N level-1 protocol episodes of SKILL, expert and checkpoint: how near the
 fingers come to the target (x-y, and height above it there) and whether the gripper closes.
+`stages`: the first N level-1 protocol episodes of SKILL (a grasping skill: pick, place, move_near),
+expert and checkpoint: how far each episode gets through grasp -> lift -> set down -> release, from
+physics state every control step (both fingers on the target, its lowest point above the table,
+contact with the gripper, and for move_near the gap to the reference object), so a 0 % skill says
+which stage it stops at.
 `fit`: the checkpoint's predicted action chunks against the demonstrations' on N episodes of a
 dataset (training data, or a held-out dataset of the same task), as the fraction of the x-y action
 variance left unexplained (1 - R^2, normalised units, the first chunk step) over the approach frames
@@ -147,6 +153,63 @@ def reach(ckpt: str, skill: str, n: int, size: int, trace: bool = False) -> None
                                          for j in range(0, len(tr), 3)))
 
 
+class StageTrace(gym.Wrapper):
+    """Records, every control step, the physics state a grasping skill's stages are judged on."""
+
+    def reset(self, **kw):
+        out = self.env.reset(**kw)
+        self.trace = []
+        self._log()
+        return out
+
+    def step(self, action):
+        out = self.env.step(action)
+        self._log()
+        return out
+
+    def _log(self) -> None:
+        from seawave_sim.skills.move_near import gap
+
+        e = self.env.unwrapped
+        s, t, r = e.sim, e._target, e._reference
+        moved = float(np.linalg.norm(s.object_pos(t)[:2] - s.initial_object_pos[t][:2]))
+        self.trace.append([s.grasped(t), s.object_bottom_z(t) - s.table_z, s.touching(t, "gripper"),
+                           s.on_table(t), gap(s, t, r) if r is not None else np.nan, moved, s.object_tilt(t)])
+
+
+def stages(ckpt: str, skill: str, n: int, size: int, protocol_seed: int | None = None) -> None:
+    kw = {} if protocol_seed is None else {"protocol_seed": protocol_seed}
+    specs = [s for s in protocol_episodes("level_1", 95, image_size=size, **kw) if s.skill == skill][:n]
+    wrist = _wrist(ckpt)
+    env_cfg = SeaWaveEnvConfig(task="level_1", image_size=size, wrist_camera=wrist)
+    for name in ("expert", ckpt):
+        lp = pol.load_policy(name, env_cfg, None)
+        kind = None if lp.kind == "checkpoint" else lp.kind
+        counts = dict(grasped=0, lifted_5cm=0, set_down=0, released=0, success=0)
+        print(f"{lp.label} {skill}: per episode, first step grasped / max lift cm / set down on the table after "
+              "the lift / released at the end / final gap cm (move_near) / moved cm / tilt deg / success")
+        for spec in specs:
+            make = lambda spec=spec: StageTrace(Driver(SeaWaveEnv(level=1, image_size=size, episode_specs=[spec],
+                                                                       wrist_camera=wrist), kind, 0))
+            vec = gym.vector.SyncVectorEnv([freeze_after_episode_end(make)])
+            with torch.no_grad():
+                le.rollout(env=vec, seeds=[0], **lp.rollout_kwargs())
+            tr, rec = np.array(vec.get_attr("trace")[0], dtype=float), vec.get_attr("episode_record")[0]
+            vec.close()
+            grasped, lift, held, on_table, gaps, moved, tilt = tr.T
+            g = int(np.argmax(grasped > 0)) if grasped.any() else None
+            top = int(lift.argmax())
+            set_down = bool(lift.max() >= 0.05 and on_table[top:].any())
+            released = not held[-1]
+            for k, v in (("grasped", g is not None), ("lifted_5cm", lift.max() >= 0.05), ("set_down", set_down),
+                         ("released", released and g is not None), ("success", bool(rec["success"]))):
+                counts[k] += int(v)
+            print(f"   {spec.target:14s} {g if g is not None else '-':>3} {100 * lift.max():5.1f} {set_down!s:5} "
+                  f"{released!s:5} {100 * gaps[-1]:6.1f} {100 * moved[-1]:5.1f} {tilt[-1]:5.1f} {rec['success']} "
+                  f"({len(tr) - 1} steps)")
+        print(f"  {lp.label}: " + ", ".join(f"{k} {v}/{len(specs)}" for k, v in counts.items()))
+
+
 def training_dataset(policy, root: str, episodes: list[int]) -> LeRobotDataset:
     """The dataset as lerobot-train reads it for this policy (its history, t+1 frame and chunk)."""
     from lerobot.datasets.factory import resolve_delta_timestamps
@@ -234,7 +297,7 @@ if __name__ == "__main__":
     if "--help" in sys.argv[1:2] or "-h" in sys.argv[1:2]:
         print(__doc__)
         sys.exit(0)
-    if len(sys.argv) < 2 or sys.argv[1] not in ("consistency", "reach", "fit", "direction", "grads"):
+    if len(sys.argv) < 2 or sys.argv[1] not in ("consistency", "reach", "stages", "fit", "direction", "grads"):
         sys.exit(__doc__)
     if sys.argv[1] == "direction":
         direction(sys.argv[2], int(sys.argv[3]), int(sys.argv[4]))
@@ -242,6 +305,9 @@ if __name__ == "__main__":
         grads(sys.argv[2], sys.argv[3])
     elif sys.argv[1] == "fit":
         fit(sys.argv[2], sys.argv[3], int(sys.argv[4]), int(sys.argv[5]))
+    elif sys.argv[1] == "stages":
+        stages(sys.argv[2], sys.argv[3], int(sys.argv[4]), int(sys.argv[5]),
+               int(sys.argv[6]) if len(sys.argv) > 6 else None)
     elif sys.argv[1] == "consistency":
         consistency(sys.argv[2], sys.argv[3], int(sys.argv[4]))
     else:

@@ -25,6 +25,7 @@ def test_registered_as_surfer():
     [
         ("vision_encoder", "resnet", "['clip', 'cnn']"),
         ("action_head", "diffusion", "['continuous', 'discrete']"),
+        ("action_loss", "huber", "['mse', 'l1']"),
         ("fusion", "film", "['cross_attention', 'concat']"),
         ("scene_condition", "state", "['action', 'instruction']"),
         ("scene_target", "pixels", "['ema', 'online_stopgrad']"),
@@ -122,3 +123,8 @@ def test_presets_hold_no_machine_paths(name):
             yield node
 
     assert not [s for s in strings(json.loads((CONFIGS / name).read_text())) if s.startswith(("/", "~"))]
+
+
+def test_action_loss_is_refused_for_the_discrete_head():
+    with pytest.raises(ValueError, match="cross-entropy"):
+        SurferConfig(device="cpu", action_head="discrete", action_loss="l1")

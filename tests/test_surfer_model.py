@@ -234,3 +234,20 @@ def test_tokenizer_reuses_the_last_answer_without_sharing_tensors():
     assert torch.equal(b["input_ids"], fresh["input_ids"])
     c = step._tokenize_text(["open the door", "pick up the apple"])  # a new batch of texts: tokenised anew
     assert torch.equal(c["input_ids"][0], b["input_ids"][1]) and torch.equal(c["input_ids"][1], b["input_ids"][0])
+
+
+def test_action_loss_l1_is_the_mean_absolute_error_of_the_chunk():
+    mse_policy, cfg, meta = _policy(chunk_size=3, n_action_steps=3)
+    l1_policy, _, _ = _policy(chunk_size=3, n_action_steps=3, action_loss="l1")  # same seed: same weights
+    batch, _, _ = tiny_batch(cfg, meta, batch_size=4)
+    for p in (mse_policy, l1_policy):
+        p.eval()  # no dropout, no random shift: the loss sees the chunk predict_action_chunk returns
+    with torch.no_grad():
+        error = mse_policy.predict_action_chunk(batch) - batch["action"][:, :3]
+        valid = (~batch["action_is_pad"][:, :3]).float() if "action_is_pad" in batch else torch.ones(error.shape[:2])
+        expected = {p: ((f(error).mean(-1) * valid).sum(1) / valid.sum(1)) for p, f in
+                    ((mse_policy, torch.square), (l1_policy, torch.abs))}
+        for p in (mse_policy, l1_policy):
+            act, _, _ = _losses(p, batch)
+            assert torch.allclose(act, expected[p], atol=1e-5)
+    assert not torch.allclose(expected[mse_policy], expected[l1_policy])
