@@ -162,6 +162,23 @@ def test_resume_is_keyed_by_the_policy_fingerprint(tmp_path, monkeypatch):
     assert len(recs) == 4 and {r["fingerprint"] for r in recs[2:]} == {"retrained"}
 
 
+def test_resume_is_keyed_by_the_mujoco_release(tmp_path, monkeypatch):
+    """Episodes recorded under another MuJoCo release are rerun, not mixed into the table: the same
+    episode's outcome can change between releases."""
+    import mujoco
+
+    out = tmp_path / "o"
+    args = ["--policies=[random]", "--floor=false", "--tasks=[level_2]", "--n_episodes=2", *SMALL,
+            "--use_async_envs=false", f"--output_dir={out}"]
+    assert cli.main(args) == 0
+    recs = _episodes(out / "episodes.jsonl")
+    assert [r["setting"]["mujoco"] for r in recs] == [mujoco.__version__] * 2
+    monkeypatch.setattr(mujoco, "__version__", "0.0.0-other")
+    assert cli.main(args) == 0
+    recs = _episodes(out / "episodes.jsonl")
+    assert len(recs) == 4 and {r["setting"]["mujoco"] for r in recs[2:]} == {"0.0.0-other"}
+
+
 def test_checkpoint_labels_resolve_last_and_fingerprints_follow_the_weights(tmp_path):
     from seawave_sim.benchmark.policies import check_policies, policy_fingerprint, policy_label
 

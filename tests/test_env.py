@@ -95,3 +95,16 @@ def test_scripted_expert_solves_each_skill(skill):
         wins += info["is_success"]
     assert wins == 3
     env.close()
+
+
+def test_the_installed_mujoco_is_the_pinned_release():
+    """Outcomes move between MuJoCo releases (4.1.0 turns a blind level-3 episode into a success), so
+    the suite and every published number assume the release pyproject.toml pins."""
+    import re
+    from pathlib import Path
+
+    import mujoco
+
+    pin = re.search(r'"mujoco==([^"]+)"', (Path(__file__).parents[1] / "pyproject.toml").read_text())
+    assert pin, "pyproject.toml must pin mujoco exactly"
+    assert mujoco.__version__ == pin.group(1), f"installed mujoco {mujoco.__version__}, pinned {pin.group(1)}"

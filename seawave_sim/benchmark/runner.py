@@ -17,6 +17,7 @@ import multiprocessing
 import time
 from pathlib import Path
 
+import mujoco
 import torch
 
 from seawave_sim.benchmark.policies import Driver, LoadedPolicy, seed_everything
@@ -123,6 +124,7 @@ def pending(lp: LoadedPolicy, task: str, pool: EpisodePool, records_path: Path):
     specs = _task_specs(pool, task)
     hashes = [spec_hash(s) for s in specs]
     setting = {k: pool.env_kwargs.get(k) for k in ("image_size", "episode_length")}
+    setting["mujoco"] = mujoco.__version__  # another physics release is another experiment: rerun
     done = {(r["episode"], r["spec_hash"]): r for r in load_records(records_path)
             if r.get("policy") == lp.label and r.get("fingerprint") == lp.fingerprint and r.get("task") == task
             and r.get("setting") == setting}
