@@ -17,8 +17,9 @@ fingers come to the target (x-y, and height above it there) and whether the grip
 `stages`: the first N level-1 protocol episodes of SKILL (a grasping skill: pick, place, move_near),
 expert and checkpoint: how far each episode gets through grasp -> lift -> set down -> release, from
 physics state every control step (both fingers on the target, its lowest point above the table,
-contact with the gripper, and for move_near the gap to the reference object), so a 0 % skill says
-which stage it stops at.
+contact with the gripper, and for move_near the gap to the reference object and whether the
+reference, the other object named, was grasped or moved instead), so a 0 % skill says which stage
+it stops at.
 `fit`: the checkpoint's predicted action chunks against the demonstrations' on N episodes of a
 dataset (training data, or a held-out dataset of the same task), as the fraction of the x-y action
 variance left unexplained (1 - R^2, normalised units, the first chunk step) over the approach frames
@@ -172,9 +173,11 @@ class StageTrace(gym.Wrapper):
 
         e = self.env.unwrapped
         s, t, r = e.sim, e._target, e._reference
-        moved = float(np.linalg.norm(s.object_pos(t)[:2] - s.initial_object_pos[t][:2]))
+        moved = lambda o: float(np.linalg.norm(s.object_pos(o)[:2] - s.initial_object_pos[o][:2]))
         self.trace.append([s.grasped(t), s.object_bottom_z(t) - s.table_z, s.touching(t, "gripper"),
-                           s.on_table(t), gap(s, t, r) if r is not None else np.nan, moved, s.object_tilt(t)])
+                           s.on_table(t), gap(s, t, r) if r is not None else np.nan, moved(t), s.object_tilt(t),
+                           s.grasped(r) if r is not None else np.nan,  # the wrong object of the two named
+                           moved(r) if r is not None else np.nan])
 
 
 def stages(ckpt: str, skill: str, n: int, size: int, protocol_seed: int | None = None) -> None:
@@ -196,7 +199,7 @@ def stages(ckpt: str, skill: str, n: int, size: int, protocol_seed: int | None =
                 le.rollout(env=vec, seeds=[0], **lp.rollout_kwargs())
             tr, rec = np.array(vec.get_attr("trace")[0], dtype=float), vec.get_attr("episode_record")[0]
             vec.close()
-            grasped, lift, held, on_table, gaps, moved, tilt = tr.T
+            grasped, lift, held, on_table, gaps, moved, tilt, ref_grasped, ref_moved = tr.T
             g = int(np.argmax(grasped > 0)) if grasped.any() else None
             top = int(lift.argmax())
             set_down = bool(lift.max() >= 0.05 and on_table[top:].any())
@@ -206,7 +209,9 @@ def stages(ckpt: str, skill: str, n: int, size: int, protocol_seed: int | None =
                 counts[k] += int(v)
             print(f"   {spec.target:14s} {g if g is not None else '-':>3} {100 * lift.max():5.1f} {set_down!s:5} "
                   f"{released!s:5} {100 * gaps[-1]:6.1f} {100 * moved[-1]:5.1f} {tilt[-1]:5.1f} {rec['success']} "
-                  f"({len(tr) - 1} steps)")
+                  f"({len(tr) - 1} steps)" + ("" if spec.reference is None else
+                  f"; reference {spec.reference}: grasped {bool(np.nan_to_num(ref_grasped).any())}, "
+                  f"moved {100 * ref_moved[-1]:.1f} cm"))
         print(f"  {lp.label}: " + ", ".join(f"{k} {v}/{len(specs)}" for k, v in counts.items()))
 
 
