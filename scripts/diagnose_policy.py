@@ -128,6 +128,18 @@ class Trace(gym.Wrapper):
         self.trace.append([*obs["agent_pos"][:3], obs["agent_pos"][-1], *target])
 
 
+def _traced_rollout(wrapper, lp, kind, spec, size: int, wrist: bool):
+    """One episode through LeRobot's rollout with `wrapper` recording state: (trace array, env record)."""
+    make = lambda: wrapper(Driver(SeaWaveEnv(level=1, image_size=size, episode_specs=[spec], wrist_camera=wrist),
+                                  kind, 0))
+    vec = gym.vector.SyncVectorEnv([freeze_after_episode_end(make)])
+    with torch.no_grad():
+        le.rollout(env=vec, seeds=[0], **lp.rollout_kwargs())
+    tr, rec = np.array(vec.get_attr("trace")[0], dtype=float), vec.get_attr("episode_record")[0]
+    vec.close()
+    return tr, rec
+
+
 def reach(ckpt: str, skill: str, n: int, size: int, trace: bool = False) -> None:
     specs = [s for s in protocol_episodes("level_1", 95, image_size=size) if s.skill == skill][:n]
     wrist = _wrist(ckpt)
@@ -137,13 +149,7 @@ def reach(ckpt: str, skill: str, n: int, size: int, trace: bool = False) -> None
         kind = None if lp.kind == "checkpoint" else lp.kind
         print(lp.label, skill)
         for spec in specs:
-            make = lambda spec=spec: Trace(Driver(SeaWaveEnv(level=1, image_size=size, episode_specs=[spec],
-                                                                  wrist_camera=wrist), kind, 0))
-            vec = gym.vector.SyncVectorEnv([freeze_after_episode_end(make)])
-            with torch.no_grad():
-                le.rollout(env=vec, seeds=[0], **lp.rollout_kwargs())
-            tr, rec = np.array(vec.get_attr("trace")[0]), vec.get_attr("episode_record")[0]
-            vec.close()
+            tr, rec = _traced_rollout(Trace, lp, kind, spec, size, wrist)
             xy = np.linalg.norm(tr[:, :2] - tr[:, 4:6], axis=1)
             i = int(xy.argmin())
             print(f"   nearest x-y {100 * xy[i]:.1f} cm (start {100 * xy[0]:.1f}), {100 * (tr[i, 2] - tr[i, 6]):.1f} cm "
@@ -192,13 +198,7 @@ def stages(ckpt: str, skill: str, n: int, size: int, protocol_seed: int | None =
         print(f"{lp.label} {skill}: per episode, first step grasped / max lift cm / set down on the table after "
               "the lift / released at the end / final gap cm (move_near) / moved cm / tilt deg / success")
         for spec in specs:
-            make = lambda spec=spec: StageTrace(Driver(SeaWaveEnv(level=1, image_size=size, episode_specs=[spec],
-                                                                       wrist_camera=wrist), kind, 0))
-            vec = gym.vector.SyncVectorEnv([freeze_after_episode_end(make)])
-            with torch.no_grad():
-                le.rollout(env=vec, seeds=[0], **lp.rollout_kwargs())
-            tr, rec = np.array(vec.get_attr("trace")[0], dtype=float), vec.get_attr("episode_record")[0]
-            vec.close()
+            tr, rec = _traced_rollout(StageTrace, lp, kind, spec, size, wrist)
             grasped, lift, held, on_table, gaps, moved, tilt, ref_grasped, ref_moved = tr.T
             g = int(np.argmax(grasped > 0)) if grasped.any() else None
             top = int(lift.argmax())
