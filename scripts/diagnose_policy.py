@@ -52,6 +52,7 @@ from seawave_sim.datagen.replay import episode_records  # noqa: E402
 from seawave_sim.env import SeaWaveEnv  # noqa: E402
 from seawave_sim.lerobot_env import SeaWaveEnvConfig  # noqa: E402
 from seawave_sim.scene import EpisodeSpec  # noqa: E402
+from seawave_sim.skills.move_near import gap  # noqa: E402
 
 def _batch(obs: dict) -> dict:
     """One env observation (every camera it renders) as LeRobot's rollout hands it to the policy."""
@@ -175,8 +176,6 @@ class StageTrace(gym.Wrapper):
         return out
 
     def _log(self) -> None:
-        from seawave_sim.skills.move_near import gap
-
         e = self.env.unwrapped
         s, t, r = e.sim, e._target, e._reference
         moved = lambda o: float(np.linalg.norm(s.object_pos(o)[:2] - s.initial_object_pos[o][:2]))
