@@ -13,10 +13,11 @@ export OMP_NUM_THREADS ?= 1
 
 .PHONY: demo test reproduce bench contact-sheet clean-venv
 
-$(STAMP): pyproject.toml
+# constraints.txt: the exact versions CI and the recorded results used (pyproject keeps ranges).
+$(STAMP): pyproject.toml constraints.txt
 	@test -x $(PY) || "$$(scripts/find_python.sh)" -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -e ".[dev]"
+	$(PY) -m pip install -c constraints.txt -e ".[dev]"
 	@touch $(STAMP)
 
 # torchcodec (LeRobot's faster video decoder) needs FFmpeg's shared libraries: installed once per

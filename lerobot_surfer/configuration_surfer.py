@@ -22,6 +22,7 @@ ACTION_HEADS = ("continuous", "discrete")
 ACTION_LOSSES = ("mse", "l1")
 FUSIONS = ("cross_attention", "concat")
 SCENE_CONDITIONS = ("action", "instruction")
+TEXT_TOKENS = ("pooled", "sequence")
 SCENE_TARGETS = ("ema", "online_stopgrad")
 
 
@@ -45,6 +46,13 @@ class SurferConfig(PreTrainedConfig):
             all-MiniLM-L6-v2 packaged in site-packages). CLIP checkpoints use the CLIP text tower and
             its pooled EOS token; other encoders are mean-pooled over the attention mask.
         tokenizer_max_length: instructions are padded/truncated to this many tokens.
+        text_tokens: what AP's cross-attention sees of the instruction: "pooled" (the paper: one
+            embedding, CLIP's EOS token or MiniLM's mean) or "sequence" (the text encoder's
+            contextual token embeddings, every one of the tokenizer_max_length positions with a
+            learned position; padding positions are kept, as the encoder computed them from the
+            words). A mean-pooled sentence embedding barely says which object plays which role:
+            MiniLM gives "move orange near sticky notes" and "move sticky notes near orange"
+            cosine 0.985. film_instruction and scene_condition="instruction" need "pooled".
         freeze_*/lr_scale_*: per-part freezing and learning-rate multipliers. A frozen text encoder
             caches instruction embeddings (one instruction per episode).
         cnn_position_embedding: add a learned 2-D position embedding to the CNN's feature-map tokens
@@ -54,6 +62,12 @@ class SurferConfig(PreTrainedConfig):
             map's expected (x, y) on the patch grid (a spatial-softmax keypoint), so pooled tokens
             say where they look. Not in the paper; off in both presets (series D in docs/EXPERIMENTS.md:
             it helps a localisation probe, not yet a policy).
+        film_instruction: condition the CNN on the instruction with FiLM (Perez et al. 2018), as
+            RT-1 and BC-Z do: after every conv stage's normalisation, a per-channel scale and shift
+            predicted from the instruction embedding, initialised to the identity. The paper's
+            Surfer meets the instruction only in AP's cross-attention, after TokenLearner has
+            already pooled the image without it; with FiLM the tokens it pools depend on which
+            object the words name. CNN only; off in both presets (series J, docs/EXPERIMENTS.md).
         random_shift_pad: training-time random shift by up to this many pixels (DrQ / Diffusion
             Policy augmentation; one shift per sample across its frames). 0 = off (paper).
         state_noise_std: training-time Gaussian noise (in normalised units) on the state inputs.
@@ -122,6 +136,7 @@ class SurferConfig(PreTrainedConfig):
     cnn_position_embedding: bool = True
     text_model_name: str = "openai/clip-vit-base-patch32"
     tokenizer_max_length: int = 32
+    text_tokens: str = "pooled"
     freeze_vision_encoder: bool = False
     freeze_text_encoder: bool = True
     lr_scale_vision_encoder: float = 0.1
@@ -129,6 +144,7 @@ class SurferConfig(PreTrainedConfig):
     n_scene_tokens: int = 8
     token_learner_hidden_dim: int = 64
     token_learner_coordinates: bool = False
+    film_instruction: bool = False
     random_shift_pad: int = 0
     state_noise_std: float = 0.0
     state_mask_dims: tuple[int, ...] = ()
@@ -184,6 +200,10 @@ class SurferConfig(PreTrainedConfig):
         _check_choice("fusion", self.fusion, FUSIONS)
         _check_choice("scene_condition", self.scene_condition, SCENE_CONDITIONS)
         _check_choice("scene_target", self.scene_target, SCENE_TARGETS)
+        _check_choice("text_tokens", self.text_tokens, TEXT_TOKENS)
+        if self.text_tokens == "sequence" and (self.film_instruction or self.scene_condition == "instruction"):
+            raise ValueError("text_tokens='sequence' gives AP the instruction's tokens; film_instruction and "
+                             "scene_condition='instruction' condition on one vector and need text_tokens='pooled'.")
         positive = {
             "n_obs_steps": self.n_obs_steps, "image_size": self.image_size, "dim_model": self.dim_model,
             "n_heads": self.n_heads, "n_layers": self.n_layers, "dim_feedforward": self.dim_feedforward,
@@ -231,6 +251,9 @@ class SurferConfig(PreTrainedConfig):
                 raise ValueError(f"`{name}` must be >= 0, got {getattr(self, name)}.")
         if self.vision_encoder == "cnn" and not self.cnn_channels:
             raise ValueError("`cnn_channels` must list at least one channel width for vision_encoder='cnn'.")
+        if self.film_instruction and self.vision_encoder != "cnn":
+            raise ValueError(f"`film_instruction` conditions the CNN's stages: it needs vision_encoder='cnn', "
+                             f"got vision_encoder={self.vision_encoder!r} (valid: {list(VISION_ENCODERS)}).")
         if self.vision_encoder == "cnn" and self.freeze_vision_encoder:
             raise ValueError(
                 "vision_encoder='cnn' is trained from scratch: `freeze_vision_encoder` must be False."

@@ -120,7 +120,9 @@ class ClipVisionBackbone(nn.Module):
         # Other sizes than the pretraining one need interpolated position embeddings.
         self.interpolate = image_size != vcfg.image_size
 
-    def forward(self, images: Tensor) -> Tensor:
+    def forward(self, images: Tensor, condition: Tensor | None = None) -> Tensor:
+        if condition is not None:
+            raise ValueError("the CLIP tower takes no FiLM condition (film_instruction needs vision_encoder='cnn')")
         out = self.model(pixel_values=self.prep(images), interpolate_pos_encoding=self.interpolate)
         return out.last_hidden_state[:, 1:]
 
@@ -129,9 +131,14 @@ class ConvBackbone(nn.Module):
     """Small CNN trained from scratch: stride-2 conv stages, GroupNorm (batch-size independent,
     so the EMA copy behaves like the online one); the final feature map cells are the tokens,
     each with a learned embedding of its grid position added (`position_embedding`), so that the
-    tokens TokenLearner pools by content still say where in the image they come from."""
+    tokens TokenLearner pools by content still say where in the image they come from.
 
-    def __init__(self, channels: tuple[int, ...], image_size: int, position_embedding: bool = True):
+    With `film_dim`, every stage's normalised features are scaled and shifted per channel by
+    values predicted from a condition vector (the instruction: FiLM, as in RT-1's image encoder),
+    zero-initialised so that training starts from the unconditioned network."""
+
+    def __init__(self, channels: tuple[int, ...], image_size: int, position_embedding: bool = True,
+                 film_dim: int | None = None):
         super().__init__()
         layers, c_in = [], 3
         for i, c_out in enumerate(channels):
@@ -148,9 +155,28 @@ class ConvBackbone(nn.Module):
         self.n_patches = side * side
         self.prep = ImageNormalizer(image_size, (0.5, 0.5, 0.5), (0.25, 0.25, 0.25))
         self.position = nn.Parameter(torch.randn(1, self.n_patches, c_in) * 0.02) if position_embedding else None
+        self.film = None
+        if film_dim is not None:
+            self.channels = tuple(channels)
+            self.film = nn.Linear(film_dim, 2 * sum(channels))
+            nn.init.zeros_(self.film.weight)
+            nn.init.zeros_(self.film.bias)
 
-    def forward(self, images: Tensor) -> Tensor:
-        tokens = self.net(self.prep(images)).flatten(2).transpose(1, 2)
+    def forward(self, images: Tensor, condition: Tensor | None = None) -> Tensor:
+        if (condition is None) != (self.film is None):
+            raise ValueError("a FiLM backbone needs a condition per image, and only a FiLM backbone takes one")
+        x = self.prep(images)
+        if self.film is None:
+            x = self.net(x)
+        else:
+            scales, shifts = self.film(condition).split([sum(self.channels)] * 2, dim=-1)
+            scales, shifts = scales.split(self.channels, -1), shifts.split(self.channels, -1)
+            for i, layer in enumerate(self.net):  # (conv, norm, act) per stage; FiLM after each norm
+                x = layer(x)
+                if i % 3 == 1:
+                    stage = i // 3
+                    x = x * (1 + scales[stage][:, :, None, None]) + shifts[stage][:, :, None, None]
+        tokens = x.flatten(2).transpose(1, 2)
         return tokens if self.position is None else tokens + self.position
 
 
@@ -158,18 +184,21 @@ def make_vision_backbone(config, from_config: bool = False) -> nn.Module:
     if config.vision_encoder == "clip":
         tower = config.vision_tower_config if from_config else None
         return ClipVisionBackbone(config.vision_model_name, config.image_size, tower)
-    return ConvBackbone(tuple(config.cnn_channels), config.image_size, config.cnn_position_embedding)
+    film_dim = config.dim_model if config.film_instruction else None  # the projected instruction
+    return ConvBackbone(tuple(config.cnn_channels), config.image_size, config.cnn_position_embedding, film_dim)
 
 
 class TextEncoder(nn.Module):
     """Instruction -> one embedding. CLIP: pooled EOS token of the text tower; other encoders
     (e.g. all-MiniLM-L6-v2): mean over non-padding tokens, the pooling they were trained with.
+    With `sequence`, the last layer's token embeddings instead, (B, L, H).
 
     When frozen, embeddings are cached per token sequence: an episode's instruction never changes,
     and a dataset has few distinct instructions, so the text tower runs once per instruction.
     """
 
-    def __init__(self, name_or_path: str, frozen: bool, cache_size: int = 4096, tower_config: dict | None = None):
+    def __init__(self, name_or_path: str, frozen: bool, cache_size: int = 4096, tower_config: dict | None = None,
+                 sequence: bool = False):
         super().__init__()
         from transformers import AutoModel, CLIPTextModel
 
@@ -182,6 +211,7 @@ class TextEncoder(nn.Module):
             self.model = load_pretrained(CLIPTextModel if self.is_clip else AutoModel, path)
         self.out_dim = self.model.config.hidden_size
         self.frozen = frozen
+        self.sequence = sequence
         self.cache_size = cache_size
         self._cache: dict[bytes, Tensor] = {}
         if frozen:
@@ -198,6 +228,8 @@ class TextEncoder(nn.Module):
 
     def _encode(self, tokens: Tensor, mask: Tensor) -> Tensor:
         out = self.model(input_ids=tokens, attention_mask=mask.long())
+        if self.sequence:
+            return out.last_hidden_state
         if self.is_clip:
             return out.pooler_output
         m = mask.unsqueeze(-1).to(out.last_hidden_state.dtype)

@@ -112,9 +112,10 @@ class SurferPolicy(PreTrainedPolicy):
             self.eval()
         if self.config.n_obs_steps == 1 and self._action_queue and self._predicted_scene is None:
             return self._action_queue.popleft()  # a one-frame history needs no frame until the next chunk
-        frame = self.model.tokenize_frames([batch[k] for k in self.image_keys])
+        text = self._episode_instruction(batch)
+        frame = self.model.tokenize_frames([batch[k] for k in self.image_keys], text)
         if self._predicted_scene is not None:  # how well SP foresaw the frame that just arrived
-            actual = self.model.target_tokens([batch[k] for k in self.image_keys])
+            actual = self.model.target_tokens([batch[k] for k in self.image_keys], text)
             self.last_scene_error = (self._predicted_scene - actual).pow(2).mean(dim=(1, 2))
             self._predicted_scene = None
         if not self._frames:
@@ -124,7 +125,6 @@ class SurferPolicy(PreTrainedPolicy):
             self._frames.append(frame)
             self._states.append(batch[OBS_STATE])
         if not self._action_queue:
-            text = self._episode_instruction(batch)
             frames, states = torch.stack(list(self._frames), 1), torch.stack(list(self._states), 1)
             head_out = self.model.predict_action(frames, states, text)
             if self.config.use_scene_prediction and self.config.predict_scene_at_inference:
@@ -154,8 +154,9 @@ class SurferPolicy(PreTrainedPolicy):
             images = [im.unsqueeze(1).expand(-1, k, *im.shape[1:]) for im in images]
             states = states.unsqueeze(1).expand(-1, k, -1)
         b = states.shape[0]
-        frames = self.model.tokenize_frames([im[:, :k].flatten(0, 1) for im in images]).unflatten(0, (b, k))
         text = self.model.encode_instruction(batch[OBS_LANGUAGE_TOKENS], batch[OBS_LANGUAGE_ATTENTION_MASK])
+        frames = self.model.tokenize_frames([im[:, :k].flatten(0, 1) for im in images],
+                                            text.repeat_interleave(k, 0)).unflatten(0, (b, k))
         head_out = self.model.predict_action(frames, states[:, :k], text)
         return self.model.action_head.decode(head_out)
 
@@ -199,7 +200,8 @@ class SurferModel(nn.Module):
         self.token_learner = TokenLearner(self.backbone.out_dim, s, config.token_learner_hidden_dim, side)
         self.token_proj = nn.Linear(self.backbone.out_dim, d)
         self.text_encoder = TextEncoder(config.text_model_name, frozen=config.freeze_text_encoder,
-                                        tower_config=config.text_tower_config if from_ckpt else None)
+                                        tower_config=config.text_tower_config if from_ckpt else None,
+                                        sequence=config.text_tokens == "sequence")
         if config.text_tower_config is None:
             config.text_tower_config = tower_config_dict(self.text_encoder.model)
         self.text_proj = nn.Linear(self.text_encoder.out_dim, d)
@@ -210,6 +212,8 @@ class SurferModel(nn.Module):
         self.slot_pos = nn.Parameter(torch.randn(1, self.tokens_per_frame, d) * 0.02)
         self.state_pos = nn.Parameter(torch.randn(k, d) * 0.02)
         self.text_type = nn.Parameter(torch.randn(d) * 0.02)
+        if config.text_tokens == "sequence":  # which word is where: roles in "move A near B"
+            self.text_pos = nn.Parameter(torch.randn(config.tokenizer_max_length, d) * 0.02)
         self.null_text = nn.Parameter(torch.zeros(d))  # replaces a dropped instruction
 
         action_dim = config.action_feature.shape[0]
@@ -236,25 +240,27 @@ class SurferModel(nn.Module):
         return self
 
     # ---- encoders -------------------------------------------------------------------------
-    def _tokenize(self, images: list[Tensor], backbone, token_learner, proj) -> Tensor:
-        """One (N, 3, H, W) tensor per camera -> (N, n_cams * S, D)."""
-        return torch.cat([proj(token_learner(backbone(img))) for img in images], dim=1)
+    def _tokenize(self, images: list[Tensor], backbone, token_learner, proj, text: Tensor | None) -> Tensor:
+        """One (N, 3, H, W) tensor per camera -> (N, n_cams * S, D); `text` (N, D) is the FiLM
+        condition of each image (ignored without film_instruction)."""
+        cond = text if self.config.film_instruction else None
+        return torch.cat([proj(token_learner(backbone(img, cond))) for img in images], dim=1)
 
-    def tokenize_frames(self, images: list[Tensor]) -> Tensor:
+    def tokenize_frames(self, images: list[Tensor], text: Tensor | None = None) -> Tensor:
         if self.config.freeze_vision_encoder:
             with torch.no_grad():
                 feats = [self.backbone(img) for img in images]
             return torch.cat([self.token_proj(self.token_learner(f)) for f in feats], dim=1)
-        return self._tokenize(images, self.backbone, self.token_learner, self.token_proj)
+        return self._tokenize(images, self.backbone, self.token_learner, self.token_proj, text)
 
     @torch.no_grad()
-    def target_tokens(self, images: list[Tensor]) -> Tensor:
+    def target_tokens(self, images: list[Tensor], text: Tensor | None = None) -> Tensor:
         """Scene-prediction target: EMA (or stop-gradient online) tokens, layer-normalised by default."""
         if self.config.scene_target == "ema":
             backbone = getattr(self, "target_backbone", self.backbone)
-            tokens = self._tokenize(images, backbone, self.target_token_learner, self.target_token_proj)
+            tokens = self._tokenize(images, backbone, self.target_token_learner, self.target_token_proj, text)
         else:
-            tokens = self._tokenize(images, self.backbone, self.token_learner, self.token_proj)
+            tokens = self._tokenize(images, self.backbone, self.token_learner, self.token_proj, text)
         return F.layer_norm(tokens, tokens.shape[-1:]) if self.config.normalize_scene_target else tokens
 
     def update_target(self) -> None:
@@ -267,6 +273,7 @@ class SurferModel(nn.Module):
         ema_update(self.target_token_proj, self.token_proj, m)
 
     def encode_instruction(self, tokens: Tensor, mask: Tensor) -> Tensor:
+        """(B, D), or (B, L, D) with text_tokens="sequence"."""
         return self.text_proj(self.text_encoder(tokens, mask))
 
     # ---- world model ----------------------------------------------------------------------
@@ -279,7 +286,10 @@ class SurferModel(nn.Module):
         if self.config.state_mask_dims:
             states = states.clone()
             states[..., list(self.config.state_mask_dims)] = 0.0  # the normalised mean: no information
-        text_token = (text + self.text_type).unsqueeze(1)
+        if text.ndim == 3:  # the instruction's token sequence
+            text_token = text + self.text_type + self.text_pos[: text.shape[1]]
+        else:
+            text_token = (text + self.text_type).unsqueeze(1)
         context = torch.cat([text_token, self.state_encoder(states) + self.state_pos], dim=1)
         return self.action_predictor(self._queries(frames), context)
 
@@ -297,11 +307,12 @@ class SurferModel(nn.Module):
     def _encode_batch(self, batch: dict[str, Tensor], images: list[Tensor]):
         k = self.config.n_obs_steps
         b = batch[OBS_STATE].shape[0]
-        frames = self.tokenize_frames([im[:, :k].flatten(0, 1) for im in images]).unflatten(0, (b, k))
         text = self.encode_instruction(batch[OBS_LANGUAGE_TOKENS], batch[OBS_LANGUAGE_ATTENTION_MASK])
         if self.training and self.config.instruction_dropout > 0:
-            drop = torch.rand(b, 1, device=text.device) < self.config.instruction_dropout
+            drop = torch.rand(b, *[1] * (text.ndim - 1), device=text.device) < self.config.instruction_dropout
             text = torch.where(drop, self.null_text.expand_as(text), text)
+        frames = self.tokenize_frames([im[:, :k].flatten(0, 1) for im in images],
+                                      text.repeat_interleave(k, 0)).unflatten(0, (b, k))
         states = batch[OBS_STATE][:, :k]
         if self.training and self.config.state_noise_std > 0:
             states = states + torch.randn_like(states) * self.config.state_noise_std
@@ -333,7 +344,7 @@ class SurferModel(nn.Module):
             return act, None, info
 
         k = self.config.n_obs_steps
-        target = self.target_tokens([im[:, k] for im in images])
+        target = self.target_tokens([im[:, k] for im in images], text)
         predicted = self.predict_scene(frames, head_out, text)
         valid = torch.ones_like(act) if next_is_pad is None else (~next_is_pad).float()
         scene = (predicted - target).pow(2).mean(dim=(1, 2)) * valid
@@ -349,4 +360,4 @@ class SurferModel(nn.Module):
     def scene_prediction(self, batch: dict[str, Tensor], images: list[Tensor]) -> tuple[Tensor, Tensor]:
         frames, states, text = self._encode_batch(batch, images)
         predicted = self.predict_scene(frames, self.predict_action(frames, states, text), text)
-        return predicted, self.target_tokens([im[:, self.config.n_obs_steps] for im in images])
+        return predicted, self.target_tokens([im[:, self.config.n_obs_steps] for im in images], text)

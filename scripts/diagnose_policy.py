@@ -5,6 +5,7 @@
     MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py stages CKPT SKILL N IMAGE_SIZE [PROTOCOL_SEED]
     OMP_NUM_THREADS=1 python scripts/diagnose_policy.py fit CKPT DATASET_ROOT FIRST_EPISODE N_EPISODES
     MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py direction CKPT N IMAGE_SIZE
+    MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py roles CKPT N IMAGE_SIZE
     OMP_NUM_THREADS=1 python scripts/diagnose_policy.py grads CKPT DATASET_ROOT
 
 `consistency`: one dataset episode through the training path (LeRobotDataset frames, the policy's
@@ -28,9 +29,15 @@ variance left unexplained (1 - R^2, normalised units, the first chunk step) over
 first five actions take the gripper in x-y against where the target is (cosine). Every episode
 starts from the same arm pose, so only the image can say which way to go: a policy that ignores it
 moves the same way in every scene (the expert's first five actions: cosine 0.97 median).
+`roles`: the first N level-1 protocol move_near episodes ("move A near B"), first observation, under
+the episode's instruction and under the library's instruction with the roles swapped ("move B near
+A", same scene): where the first chunk's first five actions go in x-y against where A and B are
+(cosine to each). A policy that reads the roles goes to the object named first under both; one
+that cannot tell the two sentences apart goes the same way under both.
 `grads`: gradient norms of L_act and L_scene per model part on one training batch of 32.
 """
 
+import re
 import sys
 
 import gymnasium as gym
@@ -249,27 +256,76 @@ def fit(ckpt: str, root: str, first: int, n: int) -> None:
         print(f"  {name} ({int(sel.sum())}): 1 - R^2 of x / y actions {unexplained[0]:.2f} / {unexplained[1]:.2f}")
 
 
-def direction(ckpt: str, n: int, size: int) -> None:
-    specs = [s for s in protocol_episodes("level_1", 95, image_size=size) if s.skill == "pick"][:n]
+def _first_moves(ckpt: str, skill: str, n: int, size: int, instructions=None):
+    """For the first N level-1 protocol episodes of SKILL: (spec, gripper x-y at the start, x-y move of
+    the first chunk's first five actions under each instruction). `instructions(spec)` lists the
+    instructions to try (default: the episode's own)."""
+    specs = [s for s in protocol_episodes("level_1", 95, image_size=size) if s.skill == skill][:n]
     wrist = _wrist(ckpt)
     lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", image_size=size, wrist_camera=wrist), None)
     policy, pre, post, env_pre = (lp.policy, lp.processors["preprocessor"], lp.processors["postprocessor"],
                                   lp.processors["env_preprocessor"])
     for spec in specs:
-        env = SeaWaveEnv(level=1, skills=["pick"], image_size=size, wrist_camera=wrist)
+        env = SeaWaveEnv(level=1, skills=[skill], image_size=size, wrist_camera=wrist)
         obs, _ = env.reset(options={"episode_spec": spec})
-        o = _batch(obs)
-        o["task"] = [env.task_description]
-        with torch.inference_mode():
-            chunk = policy.predict_action_chunk(pre(env_pre(o)))
-        actions = np.stack([post(chunk[:, j]).squeeze(0).numpy() for j in range(min(5, chunk.shape[1]))])
-        target = next(ob for ob in spec.scene.objects if ob.name == spec.target)
-        to_target = np.array([target.x, target.y]) - obs["agent_pos"][:2]
-        move = actions[:, :2].sum(0)
-        cos = float(move @ to_target / (np.linalg.norm(move) * np.linalg.norm(to_target) + 1e-9))
-        print(f"  {spec.target:12s} target at {np.round(100 * to_target, 1)} cm, first actions go "
-              f"{np.round(100 * move, 1)} cm: cosine {cos:+.2f}")
+        moves = []
+        for text in (instructions(spec) if instructions else [env.task_description]):
+            o = _batch(obs)
+            o["task"] = [text]
+            with torch.inference_mode():
+                chunk = policy.predict_action_chunk(pre(env_pre(o)))
+            actions = np.stack([post(chunk[:, j]).squeeze(0).numpy() for j in range(min(5, chunk.shape[1]))])
+            moves.append(actions[:, :2].sum(0))
         env.close()
+        yield spec, obs["agent_pos"][:2], moves
+
+
+def _toward(move, start, obj) -> float:
+    to = np.array([obj.x, obj.y]) - start
+    return float(move @ to / (np.linalg.norm(move) * np.linalg.norm(to) + 1e-9))
+
+
+def _named(spec, name):
+    return next(ob for ob in spec.scene.objects if ob.name == name)
+
+
+def direction(ckpt: str, n: int, size: int) -> None:
+    for spec, start, (move,) in _first_moves(ckpt, "pick", n, size):
+        target = _named(spec, spec.target)
+        print(f"  {spec.target:12s} target at {np.round(100 * (np.array([target.x, target.y]) - start), 1)} cm, "
+              f"first actions go {np.round(100 * move, 1)} cm: cosine {_toward(move, start, target):+.2f}")
+
+
+def roles(ckpt: str, n: int, size: int) -> None:
+    from seawave_sim.scene_gen import load_default_library
+
+    by_roles = {(e["target"], e["reference"]): e["instruction"] for e in load_default_library()
+                if e.get("level") == 1 and e.get("skill") == "move_near"}
+
+    def both(spec):  # the episode's instruction, then the library's with the roles swapped (else rewritten)
+        swapped = by_roles.get((spec.reference, spec.target))
+        if swapped is None and (m := re.fullmatch(r"move (.+) near (.+)", spec.instruction)):
+            swapped = f"move {m.group(2)} near {m.group(1)}"  # level 1's only form; a sentence not trained on
+        return [spec.instruction] + ([swapped] if swapped else [])
+
+    rows = []
+    for spec, start, moves in _first_moves(ckpt, "move_near", n, size, both):
+        if len(moves) < 2:
+            print(f"  {spec.instruction!r}: no instruction with the roles swapped, skipped")
+            continue
+        a, b = _named(spec, spec.target), _named(spec, spec.reference)
+        (m, m_swap), ab = moves, _toward(np.array([b.x, b.y]) - start, start, a)
+        row = (_toward(m, start, a), _toward(m, start, b), _toward(m_swap, start, a), _toward(m_swap, start, b),
+               100 * np.linalg.norm(m - m_swap))
+        rows.append(row)
+        seen = "library" if (spec.reference, spec.target) in by_roles else "rewritten"
+        print(f"  {spec.instruction!r:42s} (A, B {ab:+.2f} apart as seen from the gripper): cosine to A {row[0]:+.2f}, "
+              f"B {row[1]:+.2f}; swapped ({seen}) {both(spec)[1]!r}: A {row[2]:+.2f}, B {row[3]:+.2f}; the two moves differ "
+              f"by {row[4]:.1f} cm")
+    if rows:
+        med = np.median(np.array(rows), axis=0)
+        print(f"  median over {len(rows)}: as asked, cosine to A {med[0]:+.2f} / B {med[1]:+.2f}; swapped, A {med[2]:+.2f} "
+              f"/ B {med[3]:+.2f}; moves differ by {med[4]:.1f} cm")
 
 
 def grads(ckpt: str, root: str) -> None:
@@ -301,10 +357,13 @@ if __name__ == "__main__":
     if "--help" in sys.argv[1:2] or "-h" in sys.argv[1:2]:
         print(__doc__)
         sys.exit(0)
-    if len(sys.argv) < 2 or sys.argv[1] not in ("consistency", "reach", "stages", "fit", "direction", "grads"):
+    if len(sys.argv) < 2 or sys.argv[1] not in ("consistency", "reach", "stages", "fit", "direction", "roles",
+                                                 "grads"):
         sys.exit(__doc__)
     if sys.argv[1] == "direction":
         direction(sys.argv[2], int(sys.argv[3]), int(sys.argv[4]))
+    elif sys.argv[1] == "roles":
+        roles(sys.argv[2], int(sys.argv[3]), int(sys.argv[4]))
     elif sys.argv[1] == "grads":
         grads(sys.argv[2], sys.argv[3])
     elif sys.argv[1] == "fit":

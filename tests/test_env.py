@@ -108,3 +108,18 @@ def test_the_installed_mujoco_is_the_pinned_release():
     pin = re.search(r'"mujoco==([^"]+)"', (Path(__file__).parents[1] / "pyproject.toml").read_text())
     assert pin, "pyproject.toml must pin mujoco exactly"
     assert mujoco.__version__ == pin.group(1), f"installed mujoco {mujoco.__version__}, pinned {pin.group(1)}"
+
+
+def test_the_constraints_agree_with_pyproject_and_make_installs_with_them():
+    """constraints.txt fixes every version `make` installs; an exact pin in pyproject.toml that it
+    contradicts would make the install fail, and a Makefile that skips it would let CI drift."""
+    import re
+    from pathlib import Path
+
+    root = Path(__file__).parents[1]
+    constraints = dict(re.findall(r"^([A-Za-z0-9_.-]+)==(\S+)$", (root / "constraints.txt").read_text(), re.M))
+    pins = re.findall(r'"([A-Za-z0-9_.-]+)==([^"]+)"', (root / "pyproject.toml").read_text())
+    assert pins and constraints
+    for name, version in pins:
+        assert constraints.get(name) == version, f"pyproject pins {name}=={version}, constraints.txt {constraints.get(name)}"
+    assert "-c constraints.txt" in (root / "Makefile").read_text()

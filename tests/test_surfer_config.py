@@ -29,6 +29,7 @@ def test_registered_as_surfer():
         ("fusion", "film", "['cross_attention', 'concat']"),
         ("scene_condition", "state", "['action', 'instruction']"),
         ("scene_target", "pixels", "['ema', 'online_stopgrad']"),
+        ("text_tokens", "words", "['pooled', 'sequence']"),
         ("n_obs_steps", 0, "n_obs_steps"),
         ("n_heads", 7, "divisible"),
         ("dropout", 1.5, "dropout"),
@@ -40,6 +41,18 @@ def test_registered_as_surfer():
 def test_invalid_values_raise_clear_errors(field, value, message):
     with pytest.raises(ValueError, match=message.replace("[", r"\[").replace("]", r"\]")):
         SurferConfig(device="cpu", **{field: value})
+
+
+def test_film_needs_the_cnn():
+    with pytest.raises(ValueError, match=r"film_instruction.*vision_encoder='cnn'.*\['clip', 'cnn'\]"):
+        SurferConfig(device="cpu", vision_encoder="clip", film_instruction=True)
+    assert SurferConfig(device="cpu", vision_encoder="cnn", film_instruction=True).film_instruction
+
+
+def test_sequence_text_tokens_refuse_the_options_that_need_one_vector():
+    for other in ({"vision_encoder": "cnn", "film_instruction": True}, {"scene_condition": "instruction"}):
+        with pytest.raises(ValueError, match="need text_tokens='pooled'"):
+            SurferConfig(device="cpu", text_tokens="sequence", **other)
 
 
 def test_frozen_cnn_is_rejected():
