@@ -1,4 +1,4 @@
-"""Why a trained checkpoint fails, in two measurements (docs/EXPERIMENTS.md, series B).
+"""Why a trained checkpoint fails, measured (docs/EXPERIMENTS.md, series B, D, I and J).
 
     MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py consistency CKPT DATASET_ROOT EPISODE
     MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py reach CKPT SKILL N IMAGE_SIZE [--trace]
@@ -6,6 +6,7 @@
     OMP_NUM_THREADS=1 python scripts/diagnose_policy.py fit CKPT DATASET_ROOT FIRST_EPISODE N_EPISODES
     MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py direction CKPT N IMAGE_SIZE
     MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py roles CKPT N IMAGE_SIZE
+    MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py gripper CKPT SKILL N IMAGE_SIZE
     OMP_NUM_THREADS=1 python scripts/diagnose_policy.py grads CKPT DATASET_ROOT
 
 `consistency`: one dataset episode through the training path (LeRobotDataset frames, the policy's
@@ -34,6 +35,12 @@ the episode's instruction and under the library's instruction with the roles swa
 A", same scene): where the first chunk's first five actions go in x-y against where A and B are
 (cosine to each). A policy that reads the roles goes to the object named first under both; one
 that cannot tell the two sentences apart goes the same way under both.
+`gripper`: the first N level-1 protocol episodes of SKILL, checkpoint only: the gripper command it
+sends every step (1 open .. 0 closed; the expert sends only 1 or 0), how often it lies between
+(0.2-0.8), and where the fingers are (x-y distance to the target, height above the table) at the
+first step it commands closing (< 0.5); there, a fresh chunk's first gripper command from that
+step's image and state, with the image swapped for the episode's first, and with the state swapped
+for the first: which input says "close".
 `grads`: gradient norms of L_act and L_scene per model part on one training batch of 32.
 """
 
@@ -136,16 +143,18 @@ class Trace(gym.Wrapper):
         self.trace.append([*obs["agent_pos"][:3], obs["agent_pos"][-1], *target])
 
 
-def _traced_rollout(wrapper, lp, kind, spec, size: int, wrist: bool):
-    """One episode through LeRobot's rollout with `wrapper` recording state: (trace array, env record)."""
+def _traced_rollout(wrapper, lp, kind, spec, size: int, wrist: bool, keep: str | None = None):
+    """One episode through LeRobot's rollout with `wrapper` recording state: (trace array, env record),
+    and the wrapper's attribute `keep` as a third item when asked."""
     make = lambda: wrapper(Driver(SeaWaveEnv(level=1, image_size=size, episode_specs=[spec], wrist_camera=wrist),
                                   kind, 0))
     vec = gym.vector.SyncVectorEnv([freeze_after_episode_end(make)])
     with torch.no_grad():
         le.rollout(env=vec, seeds=[0], **lp.rollout_kwargs())
     tr, rec = np.array(vec.get_attr("trace")[0], dtype=float), vec.get_attr("episode_record")[0]
+    kept = vec.get_attr(keep)[0] if keep else None
     vec.close()
-    return tr, rec
+    return (tr, rec, kept) if keep else (tr, rec)
 
 
 def reach(ckpt: str, skill: str, n: int, size: int, trace: bool = False) -> None:
@@ -166,6 +175,62 @@ def reach(ckpt: str, skill: str, n: int, size: int, trace: bool = False) -> None
             if trace:  # every 3rd step: x-y distance to the target, height above it, finger opening (cm)
                 print("     " + " ".join(f"{100 * xy[j]:.0f}/{100 * (tr[j, 2] - tr[j, 6]):.0f}/{100 * tr[j, 3]:.0f}"
                                          for j in range(0, len(tr), 3)))
+
+
+class GripperTrace(gym.Wrapper):
+    """Records, before every step, the gripper command and where the TCP is against the target, and
+    the observation the command answered."""
+
+    def reset(self, **kw):
+        self.trace = []
+        out = self.env.reset(**kw)
+        self.observations = [out[0]]
+        return out
+
+    def step(self, action):
+        e = self.env.unwrapped
+        tcp = e.sim.controller.tcp_pose()[0]
+        self.trace.append([float(np.asarray(action).reshape(-1)[-1]),
+                           float(np.linalg.norm(tcp[:2] - e.sim.object_pos(e._target)[:2])), tcp[2] - e.sim.table_z])
+        out = self.env.step(action)
+        self.observations.append(out[0])
+        return out
+
+
+def gripper(ckpt: str, skill: str, n: int, size: int) -> None:
+    specs = [s for s in protocol_episodes("level_1", 95, image_size=size) if s.skill == skill][:n]
+    wrist = _wrist(ckpt)
+    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", image_size=size, wrist_camera=wrist), None)
+    pre, post, env_pre = (lp.processors[k] for k in ("preprocessor", "postprocessor", "env_preprocessor"))
+
+    def command(image_obs, state_obs, task) -> float:  # a fresh chunk's first gripper command
+        o = _batch(dict(image_obs, agent_pos=state_obs["agent_pos"]))
+        o["task"] = [task]
+        with torch.inference_mode():
+            return float(post(lp.policy.predict_action_chunk(pre(env_pre(o)))[:, 0]).squeeze(0)[-1])
+
+    commands, swaps = [], []
+    for spec in specs:
+        tr, rec, obs = _traced_rollout(GripperTrace, lp, None, spec, size, wrist, keep="observations")
+        g, d, z = tr.T
+        commands.append(g)
+        close = int(np.argmax(g < 0.5)) if (g < 0.5).any() else None
+        where = "never" if close is None else (f"step {close}, {100 * d[close]:.1f} cm from the target in x-y, "
+                                                 f"TCP {100 * z[close]:.1f} cm above the table")
+        if close is not None:  # which input says "close": that step's image with the first step's state, and back
+            swap = (command(obs[close], obs[close], spec.instruction), command(obs[0], obs[close], spec.instruction),
+                    command(obs[close], obs[0], spec.instruction))
+            swaps.append(swap)
+            where += "; fresh command {:.2f}, with the first image {:.2f}, with the first state {:.2f}".format(*swap)
+        print(f"  {spec.target:12s} commands in (0.2, 0.8): {100 * ((g > 0.2) & (g < 0.8)).mean():3.0f} %; "
+              f"first command to close: {where}; success {rec['success']}")
+    if swaps:
+        med = np.median(np.array(swaps), axis=0)
+        print(f"  at the first close, median command: as seen {med[0]:.2f}; the step-0 image with that state "
+              f"{med[1]:.2f}; that image with the step-0 state {med[2]:.2f} (1 open .. 0 closed)")
+    g = np.concatenate(commands)
+    print(f"{lp.label} {skill}: {len(g)} gripper commands, {100 * ((g > 0.2) & (g < 0.8)).mean():.1f} % in (0.2, 0.8); "
+          f"quantiles 5/25/50/75/95 {np.round(np.quantile(g, [0.05, 0.25, 0.5, 0.75, 0.95]), 2).tolist()}")
 
 
 class StageTrace(gym.Wrapper):
@@ -358,10 +423,12 @@ if __name__ == "__main__":
         print(__doc__)
         sys.exit(0)
     if len(sys.argv) < 2 or sys.argv[1] not in ("consistency", "reach", "stages", "fit", "direction", "roles",
-                                                 "grads"):
+                                                 "gripper", "grads"):
         sys.exit(__doc__)
     if sys.argv[1] == "direction":
         direction(sys.argv[2], int(sys.argv[3]), int(sys.argv[4]))
+    elif sys.argv[1] == "gripper":
+        gripper(sys.argv[2], sys.argv[3], int(sys.argv[4]), int(sys.argv[5]))
     elif sys.argv[1] == "roles":
         roles(sys.argv[2], int(sys.argv[3]), int(sys.argv[4]))
     elif sys.argv[1] == "grads":
