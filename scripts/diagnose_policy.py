@@ -74,6 +74,17 @@ def _batch(obs: dict) -> dict:
                                    "agent_pos": obs["agent_pos"][None]})
 
 
+def _fresh_actions(lp, obs: dict, task: str, n: int = 5) -> np.ndarray:
+    """The first n actions (env units) of a chunk predicted afresh from one observation, through the
+    checkpoint's processors (its action queue untouched)."""
+    pre, post, env_pre = (lp.processors[k] for k in ("preprocessor", "postprocessor", "env_preprocessor"))
+    o = _batch(obs)
+    o["task"] = [task]
+    with torch.inference_mode():
+        chunk = lp.policy.predict_action_chunk(pre(env_pre(o)))
+    return np.stack([post(chunk[:, j]).squeeze(0).numpy() for j in range(min(n, chunk.shape[1]))])
+
+
 def _wrist(ckpt: str) -> bool:
     """Whether the checkpoint reads the hand camera (then the env must render it)."""
     return "wrist" in pol.camera_inputs(ckpt)
@@ -201,13 +212,9 @@ def gripper(ckpt: str, skill: str, n: int, size: int) -> None:
     specs = [s for s in protocol_episodes("level_1", 95, image_size=size) if s.skill == skill][:n]
     wrist = _wrist(ckpt)
     lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", image_size=size, wrist_camera=wrist), None)
-    pre, post, env_pre = (lp.processors[k] for k in ("preprocessor", "postprocessor", "env_preprocessor"))
 
     def command(image_obs, state_obs, task) -> float:  # a fresh chunk's first gripper command
-        o = _batch(dict(image_obs, agent_pos=state_obs["agent_pos"]))
-        o["task"] = [task]
-        with torch.inference_mode():
-            return float(post(lp.policy.predict_action_chunk(pre(env_pre(o)))[:, 0]).squeeze(0)[-1])
+        return float(_fresh_actions(lp, dict(image_obs, agent_pos=state_obs["agent_pos"]), task, 1)[0, -1])
 
     commands, swaps = [], []
     for spec in specs:
@@ -328,19 +335,11 @@ def _first_moves(ckpt: str, skill: str, n: int, size: int, instructions=None):
     specs = [s for s in protocol_episodes("level_1", 95, image_size=size) if s.skill == skill][:n]
     wrist = _wrist(ckpt)
     lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", image_size=size, wrist_camera=wrist), None)
-    policy, pre, post, env_pre = (lp.policy, lp.processors["preprocessor"], lp.processors["postprocessor"],
-                                  lp.processors["env_preprocessor"])
     for spec in specs:
         env = SeaWaveEnv(level=1, skills=[skill], image_size=size, wrist_camera=wrist)
         obs, _ = env.reset(options={"episode_spec": spec})
-        moves = []
-        for text in (instructions(spec) if instructions else [env.task_description]):
-            o = _batch(obs)
-            o["task"] = [text]
-            with torch.inference_mode():
-                chunk = policy.predict_action_chunk(pre(env_pre(o)))
-            actions = np.stack([post(chunk[:, j]).squeeze(0).numpy() for j in range(min(5, chunk.shape[1]))])
-            moves.append(actions[:, :2].sum(0))
+        texts = instructions(spec) if instructions else [env.task_description]
+        moves = [_fresh_actions(lp, obs, text)[:, :2].sum(0) for text in texts]
         env.close()
         yield spec, obs["agent_pos"][:2], moves
 
