@@ -19,6 +19,7 @@ from lerobot.optim.schedulers import CosineAnnealingWithWarmupSchedulerConfig
 
 VISION_ENCODERS = ("clip", "cnn")
 ACTION_HEADS = ("continuous", "discrete")
+ENV_STATE_DIM = 8  # seawave_sim.datagen.env_state: target xyz, reference xyz, has_target, has_reference
 ACTION_LOSSES = ("mse", "l1")
 FUSIONS = ("cross_attention", "concat")
 SCENE_CONDITIONS = ("action", "instruction")
@@ -105,6 +106,11 @@ class SurferConfig(PreTrainedConfig):
             as the original release).
         action_loss: the continuous head's loss, "mse" (the paper) or "l1" (ACT's: the median of the
             demonstrations' actions rather than their mean, sharper where they disagree).
+        target_loss_weight: weight of an auxiliary loss (not in the paper; 0 = off) that asks the AP
+            module's pooled output to say where the instruction's objects are relative to the hand
+            (target and reference offsets, masked where absent), so the image path must carry *where*.
+            Labels: the dataset's `observation.environment_state`, measured by physics replay
+            (`python -m seawave_sim.datagen.env_state --root=<dataset>`); training only, never an input.
         fusion: "cross_attention" (paper) or "concat" (ablation: all modalities in one encoder).
         use_scene_prediction: False is the "no scene prediction" ablation.
         scene_condition: "action" (paper: SP conditioned on A'(t+1)) or "instruction" (ablation).
@@ -172,6 +178,7 @@ class SurferConfig(PreTrainedConfig):
     action_loss: str = "mse"
     n_action_bins: int = 256
     action_bin_limit: float = 3.0
+    target_loss_weight: float = 0.0
 
     # Scene prediction.
     use_scene_prediction: bool = True
@@ -242,6 +249,8 @@ class SurferConfig(PreTrainedConfig):
             raise ValueError(f"`action_bin_limit` must be > 0, got {self.action_bin_limit}.")
         if any(d < 0 for d in self.state_mask_dims) or len(set(self.state_mask_dims)) < len(self.state_mask_dims):
             raise ValueError(f"`state_mask_dims` must be distinct state indices >= 0, got {list(self.state_mask_dims)}.")
+        if self.target_loss_weight < 0:
+            raise ValueError(f"`target_loss_weight` must be >= 0, got {self.target_loss_weight}.")
         if self.state_noise_std < 0:
             raise ValueError(f"`state_noise_std` must be >= 0, got {self.state_noise_std}.")
         if self.random_shift_pad < 0:
@@ -294,6 +303,15 @@ class SurferConfig(PreTrainedConfig):
         if any(d >= state.shape[0] for d in self.state_mask_dims):
             raise ValueError(f"`state_mask_dims` {list(self.state_mask_dims)} must index the {state.shape[0]} "
                              f"state dimensions (0..{state.shape[0] - 1}).")
+        if self.target_loss_weight > 0:
+            env = self.env_state_feature
+            if env is None or tuple(env.shape) != (ENV_STATE_DIM,):
+                raise ValueError(
+                    f"`target_loss_weight` > 0 needs the dataset's 'observation.environment_state' ({ENV_STATE_DIM} numbers: "
+                    f"target and reference offsets from the hand, and their presence); got "
+                    f"{None if env is None else tuple(env.shape)}. Add it with "
+                    "`python -m seawave_sim.datagen.env_state --root=<dataset>`, or set target_loss_weight=0."
+                )
         action = self.action_feature
         if action is None or len(action.shape) != 1:
             raise ValueError("Surfer needs a 1-D 'action' output.")

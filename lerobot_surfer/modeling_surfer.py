@@ -18,7 +18,7 @@ from torch import Tensor, nn
 
 from lerobot.policies.act.modeling_act import ACTTemporalEnsembler
 from lerobot.policies.pretrained import PreTrainedPolicy
-from lerobot.utils.constants import ACTION, OBS_LANGUAGE_ATTENTION_MASK, OBS_LANGUAGE_TOKENS, OBS_STATE
+from lerobot.utils.constants import ACTION, OBS_ENV_STATE, OBS_LANGUAGE_ATTENTION_MASK, OBS_LANGUAGE_TOKENS, OBS_STATE
 
 from .configuration_surfer import SurferConfig
 from .encoders import StateEncoder, TextEncoder, make_vision_backbone, tower_config_dict
@@ -218,6 +218,8 @@ class SurferModel(nn.Module):
 
         action_dim = config.action_feature.shape[0]
         self.action_predictor = ActionPredictor(config, action_dim)
+        if config.target_loss_weight > 0:  # auxiliary: where the instruction's objects are (training only)
+            self.target_head = nn.Sequential(nn.LayerNorm(d), nn.Linear(d, d), nn.GELU(), nn.Linear(d, 6))
 
         if config.use_scene_prediction:
             cond_dim = d if config.scene_condition == "instruction" else action_dim * self.action_head.n_bins
@@ -281,7 +283,7 @@ class SurferModel(nn.Module):
         """(B, k, T, D) frame tokens -> (B, k*T, D) decoder queries with positions."""
         return (frames + self.frame_pos + self.slot_pos).flatten(1, 2)
 
-    def predict_action(self, frames: Tensor, states: Tensor, text: Tensor) -> Tensor:
+    def predict_action(self, frames: Tensor, states: Tensor, text: Tensor, return_pooled: bool = False):
         """E_ap(I_{t-k:t}, (P, S_{t-k:t})) -> action-head output (values or bin logits)."""
         if self.config.state_mask_dims:
             states = states.clone()
@@ -291,7 +293,7 @@ class SurferModel(nn.Module):
         else:
             text_token = (text + self.text_type).unsqueeze(1)
         context = torch.cat([text_token, self.state_encoder(states) + self.state_pos], dim=1)
-        return self.action_predictor(self._queries(frames), context)
+        return self.action_predictor(self._queries(frames), context, return_pooled=return_pooled)
 
     def predict_scene(self, frames: Tensor, head_out: Tensor, text: Tensor) -> Tensor:
         """E_sp(I_{t-k:t}, A'(t+1)) -> predicted tokens of frame t+1."""
@@ -319,11 +321,12 @@ class SurferModel(nn.Module):
         return frames, states, text
 
     def losses(self, batch: dict[str, Tensor], images: list[Tensor], next_is_pad: Tensor | None):
-        """Per-sample L_act, per-sample L_scene (None without SP) and the logged scalars."""
+        """Per-sample L_act (plus target_loss_weight * L_target when that is on), per-sample L_scene
+        (None without SP) and the logged scalars."""
         if self.training and self.config.random_shift_pad:
             images = [random_shift(im, self.config.random_shift_pad) for im in images]
         frames, states, text = self._encode_batch(batch, images)
-        head_out = self.predict_action(frames, states, text)
+        head_out, pooled = self.predict_action(frames, states, text, return_pooled=True)
         target_action = batch[ACTION][:, : self.config.chunk_size]  # (B, chunk, A)
         if target_action.shape[1] != head_out.shape[1]:  # MSE would broadcast one action over the chunk
             raise ValueError(f"the batch holds {target_action.shape[1]} action steps, chunk_size is "
@@ -340,6 +343,10 @@ class SurferModel(nn.Module):
             valid_steps = torch.ones_like(per_step)
         act = (per_step * valid_steps).sum(1) / valid_steps.sum(1).clamp_min(1.0)
         info = {"loss_act": act.mean().item()}
+        if self.config.target_loss_weight > 0:
+            target_loss = self.target_loss(pooled, batch)
+            info["loss_target"] = target_loss.mean().item()
+            act = act + self.config.target_loss_weight * target_loss
         if not self.config.use_scene_prediction:
             return act, None, info
 
@@ -355,6 +362,19 @@ class SurferModel(nn.Module):
         info["target_feature_std"] = target[keep].std(dim=0).mean().item() if keep.sum() > 1 else 0.0
         info["scene_valid_frac"] = valid.mean().item()
         return act, scene, info
+
+    def target_loss(self, pooled: Tensor, batch: dict[str, Tensor]) -> Tensor:
+        """Per-sample squared error of the target and reference offsets from the hand, in decimetres
+        (so a 10 cm miss costs 1), each counted only where the episode has that object."""
+        if OBS_ENV_STATE not in batch:
+            raise KeyError(f"target_loss_weight > 0 needs '{OBS_ENV_STATE}' in the batch; add it to the dataset with "
+                           "`python -m seawave_sim.datagen.env_state --root=<dataset>`")
+        labels = batch[OBS_ENV_STATE]
+        if labels.ndim == 3:  # (B, T, 8) with the observation history: the current frame's
+            labels = labels[:, self.config.n_obs_steps - 1]
+        offsets, present = labels[:, :6] * 10.0, labels[:, 6:8].repeat_interleave(3, dim=1)
+        err = (self.target_head(pooled) - offsets).pow(2) * present
+        return err.sum(1) / present.sum(1).clamp_min(1.0)
 
     @torch.no_grad()
     def scene_prediction(self, batch: dict[str, Tensor], images: list[Tensor]) -> tuple[Tensor, Tensor]:

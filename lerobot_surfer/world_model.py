@@ -82,13 +82,15 @@ class ActionPredictor(nn.Module):
         self.net = _encoder(config, config.n_layers) if self.concat else _decoder(config, config.n_layers)
         self.head = ActionHead(config, action_dim)
 
-    def forward(self, image_tokens: Tensor, context: Tensor) -> Tensor:
-        """image_tokens (B, Q, D) with positions added; context (B, M, D) -> head output."""
+    def forward(self, image_tokens: Tensor, context: Tensor, return_pooled: bool = False):
+        """image_tokens (B, Q, D) with positions added; context (B, M, D) -> head output (and the
+        pooled (B, D) feature it was read from, for auxiliary heads)."""
         if self.concat:
             out = self.net(torch.cat([image_tokens, context], dim=1))[:, : image_tokens.shape[1]]
         else:
             out = self.net(image_tokens, context)
-        return self.head(out.mean(dim=1))
+        pooled = out.mean(dim=1)
+        return (self.head(pooled), pooled) if return_pooled else self.head(pooled)
 
 
 class ScenePredictor(nn.Module):
