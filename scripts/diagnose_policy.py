@@ -8,6 +8,7 @@
     MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py roles CKPT N IMAGE_SIZE
     MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py gripper CKPT SKILL N IMAGE_SIZE
     OMP_NUM_THREADS=1 python scripts/diagnose_policy.py grads CKPT DATASET_ROOT
+    MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py where CKPT SKILL N IMAGE_SIZE
 
 `consistency`: one dataset episode through the training path (LeRobotDataset frames, the policy's
 preprocessor) and through the evaluation path (the env rendering the episode's stored spec,
@@ -42,6 +43,12 @@ first step it commands closing (< 0.5); there, a fresh chunk's first gripper com
 step's image and state, with the image swapped for the episode's first, and with the state swapped
 for the first: which input says "close".
 `grads`: gradient norms of L_act and L_scene per model part on one training batch of 32.
+`where`: for a checkpoint trained with `--policy.target_loss_weight`, the first N level-1 protocol
+episodes of SKILL (scenes it never trained on), first observation: the target head's estimate of
+the target's and reference's x-y offset from the hand against the physics (the labels'
+`frame_env_state`), and the error of guessing the protocol's mean offset instead. Small errors say
+the action module's pooled feature knows where the named objects are; whether the actions use it is
+what `reach` and `roles` then measure.
 """
 
 import re
@@ -392,6 +399,47 @@ def roles(ckpt: str, n: int, size: int) -> None:
               f"/ B {med[3]:+.2f}; moves differ by {med[4]:.1f} cm")
 
 
+def where(ckpt: str, skill: str, n: int, size: int) -> None:
+    from lerobot.utils.constants import OBS_LANGUAGE_ATTENTION_MASK, OBS_LANGUAGE_TOKENS, OBS_STATE
+
+    from seawave_sim.datagen.env_state import frame_env_state
+
+    specs = [s for s in protocol_episodes("level_1", 95, image_size=size) if s.skill == skill][:n]
+    wrist = _wrist(ckpt)
+    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", image_size=size, wrist_camera=wrist), None)
+    policy, model = lp.policy, lp.policy.model
+    if not hasattr(model, "target_head"):
+        raise SystemExit(f"{ckpt} was trained without --policy.target_loss_weight: it has no target head")
+    pre, env_pre = lp.processors["preprocessor"], lp.processors["env_preprocessor"]
+    rows = []
+    for spec in specs:
+        env = SeaWaveEnv(level=1, skills=[skill], image_size=size, wrist_camera=wrist)
+        obs, _ = env.reset(options={"episode_spec": spec})
+        o = _batch(obs)
+        o["task"] = [env.task_description]
+        b = pre(env_pre(o))
+        k = policy.config.n_obs_steps
+        with torch.inference_mode():
+            text = model.encode_instruction(b[OBS_LANGUAGE_TOKENS], b[OBS_LANGUAGE_ATTENTION_MASK])
+            frames = model.tokenize_frames([b[key] for key in policy.image_keys], text).unsqueeze(1).expand(-1, k, -1, -1)
+            _, pooled = model.predict_action(frames, b[OBS_STATE].unsqueeze(1).expand(-1, k, -1), text, return_pooled=True)
+            guess = model.target_head(pooled)[0].numpy() / 10.0
+        true = frame_env_state(env.sim, spec.skill, env._target, env._reference)
+        rows.append((spec, guess, true))
+        env.close()
+    mean = np.mean([t[:6] for _, _, t in rows], axis=0)
+    for name, sl, flag in (("target", slice(0, 2), 6), ("reference", slice(3, 5), 7)):
+        have = [(g, t) for _, g, t in rows if t[flag] > 0]
+        if not have:
+            continue
+        err = [100 * np.linalg.norm(g[sl] - t[sl]) for g, t in have]
+        base = [100 * np.linalg.norm(mean[sl] - t[sl]) for _, t in have]
+        print(f"{skill} {name}: x-y error of the head {np.median(err):.1f} cm median ({min(err):.1f}-{max(err):.1f}), "
+              f"of the mean offset {np.median(base):.1f} cm; {len(have)} episodes")
+        for (g, t), e in zip(have, err):
+            print(f"   true {np.round(100 * t[sl], 1)} cm, head {np.round(100 * g[sl], 1)} cm: {e:.1f} cm off")
+
+
 def grads(ckpt: str, root: str) -> None:
     lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1"), None)
     policy, pre = lp.policy, lp.processors["preprocessor"]
@@ -422,9 +470,11 @@ if __name__ == "__main__":
         print(__doc__)
         sys.exit(0)
     if len(sys.argv) < 2 or sys.argv[1] not in ("consistency", "reach", "stages", "fit", "direction", "roles",
-                                                 "gripper", "grads"):
+                                                 "gripper", "grads", "where"):
         sys.exit(__doc__)
-    if sys.argv[1] == "direction":
+    if sys.argv[1] == "where":
+        where(sys.argv[2], sys.argv[3], int(sys.argv[4]), int(sys.argv[5]))
+    elif sys.argv[1] == "direction":
         direction(sys.argv[2], int(sys.argv[3]), int(sys.argv[4]))
     elif sys.argv[1] == "gripper":
         gripper(sys.argv[2], sys.argv[3], int(sys.argv[4]), int(sys.argv[5]))
