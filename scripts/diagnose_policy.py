@@ -8,7 +8,7 @@
     MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py roles CKPT N IMAGE_SIZE
     MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py gripper CKPT SKILL N IMAGE_SIZE
     OMP_NUM_THREADS=1 python scripts/diagnose_policy.py grads CKPT DATASET_ROOT
-    MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py where CKPT SKILL N IMAGE_SIZE
+    MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py where CKPT SKILL N IMAGE_SIZE [DATASET_ROOT]
 
 `consistency`: one dataset episode through the training path (LeRobotDataset frames, the policy's
 preprocessor) and through the evaluation path (the env rendering the episode's stored spec,
@@ -48,7 +48,9 @@ episodes of SKILL (scenes it never trained on), first observation: the target he
 the target's and reference's x-y offset from the hand against the physics (the labels'
 `frame_env_state`), and the error of guessing the protocol's mean offset instead. Small errors say
 the action module's pooled feature knows where the named objects are; whether the actions use it is
-what `reach` and `roles` then measure.
+what `reach` and `roles` then measure. With DATASET_ROOT, the first N SKILL episodes of that dataset
+instead (its training scenes, rebuilt from their stored specs): small errors there and large ones on
+the protocol say the head memorised its scenes.
 """
 
 import re
@@ -399,12 +401,15 @@ def roles(ckpt: str, n: int, size: int) -> None:
               f"/ B {med[3]:+.2f}; moves differ by {med[4]:.1f} cm")
 
 
-def where(ckpt: str, skill: str, n: int, size: int) -> None:
+def where(ckpt: str, skill: str, n: int, size: int, root: str | None = None) -> None:
     from lerobot.utils.constants import OBS_LANGUAGE_ATTENTION_MASK, OBS_LANGUAGE_TOKENS, OBS_STATE
 
     from seawave_sim.datagen.env_state import frame_env_state
 
-    specs = [s for s in protocol_episodes("level_1", 95, image_size=size) if s.skill == skill][:n]
+    if root:
+        specs = [EpisodeSpec.from_dict(r["spec"]) for r in episode_records(root) if r["skill"] == skill][:n]
+    else:
+        specs = [s for s in protocol_episodes("level_1", 95, image_size=size) if s.skill == skill][:n]
     wrist = _wrist(ckpt)
     lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", image_size=size, wrist_camera=wrist), None)
     policy, model = lp.policy, lp.policy.model
@@ -473,7 +478,7 @@ if __name__ == "__main__":
                                                  "gripper", "grads", "where"):
         sys.exit(__doc__)
     if sys.argv[1] == "where":
-        where(sys.argv[2], sys.argv[3], int(sys.argv[4]), int(sys.argv[5]))
+        where(sys.argv[2], sys.argv[3], int(sys.argv[4]), int(sys.argv[5]), sys.argv[6] if len(sys.argv) > 6 else None)
     elif sys.argv[1] == "direction":
         direction(sys.argv[2], int(sys.argv[3]), int(sys.argv[4]))
     elif sys.argv[1] == "gripper":
