@@ -443,6 +443,13 @@ def where(ckpt: str, skill: str, n: int, size: int, root: str | None = None) -> 
               f"of the mean offset {np.median(base):.1f} cm; {len(have)} episodes")
         for (g, t), e in zip(have, err):
             print(f"   true {np.round(100 * t[sl], 1)} cm, head {np.round(100 * g[sl], 1)} cm: {e:.1f} cm off")
+    both = [(g, t) for _, g, t in rows if t[6] > 0 and t[7] > 0]
+    if both:  # a head that sees both objects but cannot tell which is named answers their midpoint
+        mid = [(t[0:2] + t[3:5]) / 2 for _, t in both]
+        to_mid = [100 * np.linalg.norm(g[sl] - m) for (g, _), m in zip(both, mid) for sl in (slice(0, 2), slice(3, 5))]
+        half = [100 * np.linalg.norm(t[0:2] - t[3:5]) / 2 for _, t in both]
+        print(f"{skill}: both estimates from the midpoint of the two objects {np.median(to_mid):.1f} cm median; "
+              f"half the distance between them {np.median(half):.1f} cm")
 
 
 def grads(ckpt: str, root: str) -> None:
