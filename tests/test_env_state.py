@@ -60,16 +60,11 @@ def test_labels_are_the_objects_physics_positions_relative_to_the_hand(labelled)
     # the expert succeeds, so the labels must show the physics of success:
     pick = _episode(ds, by_skill["pick"]["episode_index"])[ENV_STATE_KEY]
     assert np.linalg.norm(pick[0, :2]) > 0.03 and np.linalg.norm(pick[-1, :2]) < 0.02  # held in the hand
-    near = _episode(ds, by_skill["move_near"]["episode_index"])[ENV_STATE_KEY]
+    near_ep = _episode(ds, by_skill["move_near"]["episode_index"])
+    near, tcp = near_ep[ENV_STATE_KEY], near_ep["observation.state"][:, :3]
     a_to_b = near[:, 3:5] - near[:, 0:2]  # B - A, the tcp cancels
     assert np.linalg.norm(a_to_b[-1]) < np.linalg.norm(a_to_b[0]) - 0.02  # A was carried towards B
-    np.testing.assert_allclose(near[0, 3:6] + ep_state_tcp(ds, by_skill["move_near"]["episode_index"], 0),
-                               near[-1, 3:6] + ep_state_tcp(ds, by_skill["move_near"]["episode_index"], -1),
-                               atol=0.01)  # B stayed where it was
-
-
-def ep_state_tcp(ds, e, t):
-    return _episode(ds, e)["observation.state"][t, :3]
+    np.testing.assert_allclose(near[0, 3:6] + tcp[0], near[-1, 3:6] + tcp[-1], atol=0.01)  # B stayed where it was
 
 
 def test_labelling_twice_is_refused_and_a_non_seawave_root_named(labelled, tmp_path):

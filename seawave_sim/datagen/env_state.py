@@ -56,33 +56,27 @@ def frame_env_state(sim, skill: str, target: int | None, reference: int | None) 
 
 
 def replay_env_state(spec_dict: dict, actions: np.ndarray, states: np.ndarray) -> np.ndarray:
-    """(T, 8) labels for one episode: frame t is measured before action t, as observation t was."""
+    """(T, 8) labels for one episode: frame t is measured before action t, as observation t was.
+    The env rebuilds and steps the episode exactly as in generation, with no camera rendered."""
+    from seawave_sim.env import SeaWaveEnv
     from seawave_sim.scene import EpisodeSpec
-    from seawave_sim.sim import Simulation
-    from seawave_sim.skills import get_skill
 
     spec = EpisodeSpec.from_dict(spec_dict)
-    sim = Simulation(spec.scene)
+    env = SeaWaveEnv(level=spec.level, skills=[spec.skill], episode_length=len(actions), variant=spec.variant,
+                     front_camera=False, wrist_camera=False)
     try:
-        names = [o.name for o in spec.scene.objects]
-        target = names.index(spec.target) if spec.target else None
-        reference = names.index(spec.reference) if spec.reference else None
-        skill = get_skill(spec.skill)
-        skill.setup(sim, target, reference)
-        sim.record_initial_state()
-        skill.evaluate(sim, target, reference)  # as the env does at reset (some skills keep memory)
+        obs, _ = env.reset(options={"episode_spec": spec})
         labels = np.zeros((len(actions), 8), dtype=np.float32)
         for t, action in enumerate(actions):
-            err = float(np.abs(sim.controller.state() - states[t]).max())
+            err = float(np.abs(obs["agent_pos"] - states[t]).max())
             if err > STATE_TOLERANCE:
                 raise RuntimeError(f"the replay departs from the recorded state at frame {t} (max error {err:.2e}): "
                                    "the dataset was made with another MuJoCo build or another scene")
-            labels[t] = frame_env_state(sim, spec.skill, target, reference)
-            sim.control_step(np.asarray(action, dtype=np.float64))
-            skill.evaluate(sim, target, reference)
+            labels[t] = frame_env_state(env.sim, spec.skill, env._target, env._reference)
+            obs, *_ = env.step(action)
         return labels
     finally:
-        sim.close()
+        env.close()
 
 
 def _column(table, name: str) -> np.ndarray:
@@ -132,6 +126,7 @@ def add_environment_state(root: str | Path, force: bool = False) -> dict:
                 k = np.flatnonzero(ep == e)
                 k = k[np.argsort(order[k])]
                 frames[int(e)] = (acts[k], states[k])
+
     def save_partial():
         _atomic_write(partial_path, lambda p: np.savez(open(p, "wb"), **{str(k): v for k, v in done.items()}))
 
