@@ -111,6 +111,10 @@ class SurferConfig(PreTrainedConfig):
             (target and reference offsets, masked where absent), so the image path must carry *where*.
             Labels: the dataset's `observation.environment_state`, measured by physics replay
             (`python -m seawave_sim.datagen.env_state --root=<dataset>`); training only, never an input.
+        target_loss_min_distance: an object's offset counts in that loss only at frames where it lies at
+            least this far (metres) from the hand. 0 counts every frame; 0.1 leaves out the frames where
+            the object is held (its origin sits 1-8 cm from the TCP), whose offset the gripper state
+            already tells and which otherwise outnumber the approach frames that need the image (series N).
         fusion: "cross_attention" (paper) or "concat" (ablation: all modalities in one encoder).
         use_scene_prediction: False is the "no scene prediction" ablation.
         scene_condition: "action" (paper: SP conditioned on A'(t+1)) or "instruction" (ablation).
@@ -179,6 +183,7 @@ class SurferConfig(PreTrainedConfig):
     n_action_bins: int = 256
     action_bin_limit: float = 3.0
     target_loss_weight: float = 0.0
+    target_loss_min_distance: float = 0.0
 
     # Scene prediction.
     use_scene_prediction: bool = True
@@ -251,6 +256,8 @@ class SurferConfig(PreTrainedConfig):
             raise ValueError(f"`state_mask_dims` must be distinct state indices >= 0, got {list(self.state_mask_dims)}.")
         if self.target_loss_weight < 0:
             raise ValueError(f"`target_loss_weight` must be >= 0, got {self.target_loss_weight}.")
+        if not 0 <= self.target_loss_min_distance < 1:
+            raise ValueError(f"`target_loss_min_distance` is in metres, in [0, 1), got {self.target_loss_min_distance}.")
         if self.state_noise_std < 0:
             raise ValueError(f"`state_noise_std` must be >= 0, got {self.state_noise_std}.")
         if self.random_shift_pad < 0:

@@ -372,7 +372,11 @@ class SurferModel(nn.Module):
         labels = batch[OBS_ENV_STATE]
         if labels.ndim == 3:  # (B, T, 8) with the observation history: the current frame's
             labels = labels[:, self.config.n_obs_steps - 1]
-        offsets, present = labels[:, :6] * 10.0, labels[:, 6:8].repeat_interleave(3, dim=1)
+        present = labels[:, 6:8]
+        if self.config.target_loss_min_distance > 0:  # leave out the frames where the object is at the hand
+            far = labels[:, :6].unflatten(1, (2, 3)).norm(dim=-1) >= self.config.target_loss_min_distance
+            present = present * far
+        offsets, present = labels[:, :6] * 10.0, present.repeat_interleave(3, dim=1)
         err = (self.target_head(pooled) - offsets).pow(2) * present
         return err.sum(1) / present.sum(1).clamp_min(1.0)
 

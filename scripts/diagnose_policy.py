@@ -159,7 +159,7 @@ class Trace(gym.Wrapper):
 
     def _log(self, obs) -> None:
         e = self.env.unwrapped
-        target = e.sim.object_pos(e._target) if e._target is not None else np.zeros(3)
+        target = e.sim.object_pos(e.target_index) if e.target_index is not None else np.zeros(3)
         self.trace.append([*obs["agent_pos"][:3], obs["agent_pos"][-1], *target])
 
 
@@ -208,10 +208,14 @@ class GripperTrace(gym.Wrapper):
         return out
 
     def step(self, action):
+        from seawave_sim.skills.door import handle_held
+
         e = self.env.unwrapped
         tcp = e.sim.controller.tcp_pose()[0]
-        self.trace.append([float(np.asarray(action).reshape(-1)[-1]),
-                           float(np.linalg.norm(tcp[:2] - e.sim.object_pos(e._target)[:2])), tcp[2] - e.sim.table_z])
+        door = e.target_index is None  # the door skills: the handle is the target
+        goal = e.sim.data.geom_xpos[e.sim.model.geom("door_handle").id] if door else e.sim.object_pos(e.target_index)
+        self.trace.append([float(np.asarray(action).reshape(-1)[-1]), float(np.linalg.norm(tcp[:2] - goal[:2])),
+                           tcp[2] - e.sim.table_z, float(handle_held(e.sim)) if door else np.nan])
         out = self.env.step(action)
         self.observations.append(out[0])
         return out
@@ -228,7 +232,7 @@ def gripper(ckpt: str, skill: str, n: int, size: int) -> None:
     commands, swaps = [], []
     for spec in specs:
         tr, rec, obs = _traced_rollout(GripperTrace, lp, None, spec, size, wrist, keep="observations")
-        g, d, z = tr.T
+        g, d, z, held = tr.T
         commands.append(g)
         close = int(np.argmax(g < 0.5)) if (g < 0.5).any() else None
         where = "never" if close is None else (f"step {close}, {100 * d[close]:.1f} cm from the target in x-y, "
@@ -238,7 +242,9 @@ def gripper(ckpt: str, skill: str, n: int, size: int) -> None:
                     command(obs[close], obs[0], spec.instruction))
             swaps.append(swap)
             where += "; fresh command {:.2f}, with the first image {:.2f}, with the first state {:.2f}".format(*swap)
-        print(f"  {spec.target:12s} commands in (0.2, 0.8): {100 * ((g > 0.2) & (g < 0.8)).mean():3.0f} %; "
+        if not np.isnan(held).all():
+            where += f"; handle between both fingers in {int(held.sum())} of {len(held)} steps"
+        print(f"  {spec.target or spec.skill:12s} commands in (0.2, 0.8): {100 * ((g > 0.2) & (g < 0.8)).mean():3.0f} %; "
               f"first command to close: {where}; success {rec['success']}")
     if swaps:
         med = np.median(np.array(swaps), axis=0)
@@ -265,7 +271,7 @@ class StageTrace(gym.Wrapper):
 
     def _log(self) -> None:
         e = self.env.unwrapped
-        s, t, r = e.sim, e._target, e._reference
+        s, t, r = e.sim, e.target_index, e.reference_index
         moved = lambda o: float(np.linalg.norm(s.object_pos(o)[:2] - s.initial_object_pos[o][:2]))
         self.trace.append([s.grasped(t), s.object_bottom_z(t) - s.table_z, s.touching(t, "gripper"),
                            s.on_table(t), gap(s, t, r) if r is not None else np.nan, moved(t), s.object_tilt(t),
@@ -429,7 +435,7 @@ def where(ckpt: str, skill: str, n: int, size: int, root: str | None = None) -> 
             frames = model.tokenize_frames([b[key] for key in policy.image_keys], text).unsqueeze(1).expand(-1, k, -1, -1)
             _, pooled = model.predict_action(frames, b[OBS_STATE].unsqueeze(1).expand(-1, k, -1), text, return_pooled=True)
             guess = model.target_head(pooled)[0].numpy() / 10.0
-        true = frame_env_state(env.sim, spec.skill, env._target, env._reference)
+        true = frame_env_state(env.sim, spec.skill, env.target_index, env.reference_index)
         rows.append((spec, guess, true))
         env.close()
     mean = np.mean([t[:6] for _, _, t in rows], axis=0)

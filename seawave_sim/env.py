@@ -206,6 +206,17 @@ class SeaWaveEnv(gym.Env):
         """The cameras each observation renders, in observation order."""
         return tuple(n for n, on in (("front", self.front_camera), ("wrist", self.wrist_camera)) if on)
 
+    @property
+    def target_index(self) -> int | None:
+        """The simulation's object index of the instruction's object (None where it names none).
+        Privileged state, for experts, training labels and diagnostics: never part of an observation."""
+        return self._target
+
+    @property
+    def reference_index(self) -> int | None:
+        """The object index of move_near's reference object (None for the other skills)."""
+        return self._reference
+
     def render(self):
         """The front view (rendered on demand, e.g. for a rollout video, when observations lack it)."""
         if self.sim is None:

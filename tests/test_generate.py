@@ -1,7 +1,9 @@
 """seawave-generate: episodes -> LeRobotDataset, metadata, replay, card, resume, bad input."""
 
+import os
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -173,6 +175,35 @@ def test_two_worker_processes_give_the_same_episodes(dataset, tmp_path):
     s = generate(small(tmp_path / "ds2", num_workers=2))
     assert s["episodes"] == 2
     assert [r["seed"] for r in episode_records(tmp_path / "ds2")] == [r["seed"] for r in episode_records(root)]
+
+
+def test_a_killed_worker_stops_the_run_with_a_resume_hint_and_the_rerun_resumes(tmp_path):
+    import multiprocessing as mp
+    import signal
+    import threading
+
+    from seawave_sim.datagen.shards import committed_shards
+
+    cfg = small(tmp_path / "ds", num_workers=2, num_episodes=4, image_size=32)
+    killed = []
+
+    def kill_a_worker_after_the_first_shard():
+        work, deadline = work_dir_for(cfg.root_path), time.time() + 300
+        while time.time() < deadline and not killed:
+            workers = [p for p in mp.active_children() if p.name.startswith("SpawnProcess")]  # not the Manager
+            if workers and work.is_dir() and committed_shards(work):
+                os.kill(workers[0].pid, signal.SIGKILL)
+                killed.append(workers[0].pid)
+            time.sleep(0.05)
+
+    watcher = threading.Thread(target=kill_a_worker_after_the_first_shard, daemon=True)
+    watcher.start()
+    with pytest.raises(RuntimeError, match=r"exit code -9.*finished shards are kept: rerun the same command"):
+        generate(cfg)
+    watcher.join()
+    assert killed and committed_shards(work_dir_for(cfg.root_path))  # the finished work survived
+    s = generate(cfg)  # the same command
+    assert s["episodes"] == 4 and len({r["seed"] for r in episode_records(tmp_path / "ds")}) == 4
 
 
 def test_lerobot_train_act_runs_on_the_dataset(dataset, tmp_path):

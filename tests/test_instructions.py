@@ -181,6 +181,26 @@ def test_skills_and_forms(lib):
             assert e["reference"] and e["reference"] != e["target"]
 
 
+def test_level1_move_near_pairs_come_in_both_orders(monkeypatch):
+    """Each level-1 pair is asked both ways, so knowing which of two objects gets moved is not
+    enough: the words must be read. The regrouping keeps every other row where it was."""
+    from seawave_sim.instructions import library
+
+    cat = load_catalog()
+    ids = [o.id for o in cat.set("paper_train")]
+    rows = library._level1(cat, ids, 80, random.Random("seawave-instructions-0-level1"))
+    monkeypatch.setattr(library, "_in_both_orders", lambda pairs, n: pairs)
+    before = library._level1(cat, ids, 80, random.Random("seawave-instructions-0-level1"))
+    pairs = [(c.target, c.reference) for c in rows if c.skill == "move_near"]
+    movable = {i for i in ids if "move_near" in cat.get(i).skills}
+    assert len(rows) == 80 and len(pairs) == len(set(pairs)) == sum(c.skill == "move_near" for c in before)
+    one_way = [(t, r) for t, r in pairs if r in movable and (r, t) not in pairs]
+    assert len(one_way) <= 1 and (not one_way or one_way[0] == pairs[-1])  # an odd count leaves the last alone
+    old_pairs = [(c.target, c.reference) for c in before if c.skill == "move_near"]
+    assert sum((r, t) in old_pairs for t, r in old_pairs) < len(old_pairs) / 2  # what it was: mostly one way
+    assert [c for c in rows if c.skill != "move_near"] == [c for c in before if c.skill != "move_near"]
+
+
 def test_level4_resolves_to_target(lib):
     for e in (e for e in lib if e["level"] == 4):
         sc = SceneSpec.from_dict(e["scene"])

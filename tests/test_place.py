@@ -41,7 +41,7 @@ def env():
 @pytest.mark.parametrize("cm,ok", [(1, True), (3, True), (5, False), (7, False)])
 def test_release_height_decides_placed_or_dropped(env, cm, ok):
     env.reset(options={"episode_spec": SPEC})
-    sim, t = env.sim, env._target
+    sim, t = env.sim, env.target_index
     expert = WaypointExpert(sim, release_from(cm / 100)(sim, t))
     held_at = []  # the base's height while still held, just before the release
     for _ in range(100):
@@ -78,7 +78,7 @@ def test_carrying_the_target_forward_is_not_pushing_it(env, height):
     from seawave_sim.skills import get_skill
 
     env.reset(options={"episode_spec": SPEC})
-    sim, t = env.sim, env._target
+    sim, t = env.sim, env.target_index
 
     def carry():
         grasp, yaw = object_grasp(sim, t)

@@ -51,7 +51,7 @@ def test_collision_checker_sees_the_table_and_allows_start_contacts(env):
     ck = SceneCollisionChecker(env.sim)
     q_home = env.sim.data.qpos[ck.qadr].copy()
     assert ck.valid(q_home)
-    obj = env.sim.object_pos(env._target)
+    obj = env.sim.object_pos(env.target_index)
     q_low = IKSolver().solve(np.array([obj[0] + 0.12, obj[1], env.sim.table_z - 0.03]), R_DOWN, q_home)
     assert q_low is not None and not ck.valid(q_low)  # fingers 3 cm inside the table top
     # the state of the simulation itself is untouched by checks
@@ -93,7 +93,7 @@ def _rollout(env, expert, steps=100):
 def test_planned_expert_succeeds_within_the_action_limits(skill, seed):
     env = SeaWaveEnv(level=1, skills=[skill], image_size=32)
     env.reset(seed=seed)
-    ex = PlannedExpert(env.sim, env.skill.expert_plan(env.sim, env._target, env._reference), env._target)
+    ex = PlannedExpert(env.sim, env.skill.expert_plan(env.sim, env.target_index, env.reference_index), env.target_index)
     actions, info = _rollout(env, ex)
     env.close()
     assert info["is_success"]

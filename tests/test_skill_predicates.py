@@ -181,7 +181,7 @@ def test_a_knocked_shoved_or_lifted_distractor_spoils_clean_success(skill):
     env, info = _expert_success_state(skill)
     try:
         assert info["is_success"] and info["paper_success"], env.episode_record
-        sim, t, r = env.sim, env._target, env._reference
+        sim, t, r = env.sim, env.target_index, env.reference_index
         d = len(SCENES[skill]) - 1
         p = sim.object_pos(d)
         quat = sim.data.qpos[sim.qadr[d] + 3: sim.qadr[d] + 7].copy()

@@ -72,7 +72,7 @@ def replay_env_state(spec_dict: dict, actions: np.ndarray, states: np.ndarray) -
             if err > STATE_TOLERANCE:
                 raise RuntimeError(f"the replay departs from the recorded state at frame {t} (max error {err:.2e}): "
                                    "the dataset was made with another MuJoCo build or another scene")
-            labels[t] = frame_env_state(env.sim, spec.skill, env._target, env._reference)
+            labels[t] = frame_env_state(env.sim, spec.skill, env.target_index, env.reference_index)
             obs, *_ = env.step(action)
         return labels
     finally:

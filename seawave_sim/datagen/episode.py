@@ -104,9 +104,9 @@ def run_attempt(spec: EpisodeSpec, seed: int, image_size: int, episode_length: i
         env.sim.render = timed_render
         out.task = env.task
         t_setup = time.perf_counter() - t0
-        plan = env.skill.expert_plan(env.sim, env._target, env._reference)
+        plan = env.skill.expert_plan(env.sim, env.target_index, env.reference_index)
         # scripted=True: the skill's plain waypoint expert, the baseline the planner is compared to
-        expert = env.scripted_expert() if scripted else PlannedExpert(env.sim, plan, env._target, planner, seed=seed)
+        expert = env.scripted_expert() if scripted else PlannedExpert(env.sim, plan, env.target_index, planner, seed=seed)
         info = {"is_success": False}
         for _ in range(episode_length):
             action = expert.act()

@@ -9,6 +9,7 @@ import shutil
 import sys
 import time
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import asdict
 from pathlib import Path
 
@@ -100,19 +101,33 @@ def _run_local(cfg: GenerateConfig, jobs, work: Path, progress: Progress) -> Non
         q = manager.Queue()
         with ProcessPoolExecutor(max_workers=cfg.num_workers, mp_context=ctx) as pool:
             pending = {pool.submit(_worker, cfg_dict, s, str(work), q) for s in jobs}
+            seen = {}  # every worker process, kept: a broken pool forgets its dead ones and their exit codes
             try:
                 while pending:
+                    seen.update(getattr(pool, "_processes", None) or {})
                     done, pending = wait(pending, timeout=0.2, return_when=FIRST_COMPLETED)
                     _drain(q, progress)
                     for f in done:
                         f.result()  # re-raise a worker's error here
                 _drain(q, progress)
-            except BaseException:
+            except BaseException as err:
                 for f in pending:
                     f.cancel()
-                for p in list(getattr(pool, "_processes", {}).values()):
+                seen.update(getattr(pool, "_processes", None) or {})
+                procs = list(seen.values())
+                for p in procs:
                     p.terminate()  # a half-written shard is discarded on the next run
+                if isinstance(err, BrokenProcessPool):  # Python's message does not say what to do
+                    raise RuntimeError(_worker_died_message(procs, work)) from err
                 raise
+
+
+def _worker_died_message(procs, work: Path) -> str:
+    codes = sorted({p.exitcode for p in procs if p.exitcode not in (None, 0, -15)})  # -15: our own terminate()
+    why = f" (exit code {', '.join(map(str, codes))}; -9 is SIGKILL, e.g. the out-of-memory killer)" if codes else ""
+    return (f"a generation worker process died{why}. The {len(committed_shards(work))} finished shards are kept: "
+            "rerun the same command to resume from them (fewer --num_workers or a smaller --image_size "
+            "use less memory)")
 
 
 def _worker(cfg_dict, slots, work, q):

@@ -85,6 +85,7 @@ def _level1(cat: Catalog, ids: list[str], size: int, rng: random.Random) -> list
     doors = [Candidate(1, s, None, frames[s].format(t="door"), source="verb_noun") for s in DOOR_SKILLS]
     rng.shuffle(single)
     rng.shuffle(pairs)
+    pairs = _in_both_orders(pairs, size - len(doors) - len(single))
     # every skill at least once, then singles, then move_near pairs
     first: dict[str, Candidate] = {}
     for c in doors + single + pairs:
@@ -94,6 +95,28 @@ def _level1(cat: Catalog, ids: list[str], size: int, rng: random.Random) -> list
     if len(out) < size:
         raise SpecError(f"object set yields only {len(out)} level-1 instructions, need {size}")
     return out[:size]
+
+
+def _in_both_orders(pairs: list[Candidate], n: int) -> list[Candidate]:
+    """The shuffled move_near pairs regrouped so that each pair is followed by its swap (where the
+    reference can be moved too), and the first `n` rows hold whole couples (an odd `n` with no
+    one-way pair left leaves the last row alone). With one order per
+    pair a policy can pass by learning which of two objects gets moved, never reading the names
+    (series J: 93 % of level-1 pairs came in one order). The shuffle's order is kept, so the
+    random stream, and with it every other row and the train/test split, is unchanged."""
+    by_key = {(c.target, c.reference): c for c in pairs}
+    units, used = [], set()
+    for c in pairs:
+        if (c.target, c.reference) in used:
+            continue
+        unit = [by_key[k] for k in ((c.target, c.reference), (c.reference, c.target)) if k in by_key]
+        used.update((u.target, u.reference) for u in unit)
+        units.append(unit)
+    head, rest, room = [], [], max(n, 0)
+    for unit in units:  # fill the rows taken with whole units, in shuffled order
+        (head if len(unit) <= room else rest).append(unit)
+        room -= len(unit) if len(unit) <= room else 0
+    return [c for unit in head + rest for c in unit]
 
 
 def build_library(cfg: BuildConfig | None = None, catalog: Catalog | None = None,
