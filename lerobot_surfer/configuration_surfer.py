@@ -56,6 +56,9 @@ class SurferConfig(PreTrainedConfig):
             cosine 0.985. film_instruction and scene_condition="instruction" need "pooled".
         freeze_*/lr_scale_*: per-part freezing and learning-rate multipliers. A frozen text encoder
             caches instruction embeddings (one instruction per episode).
+        cnn_strides: the stride of each CNN stage (None: 2 everywhere, a 6x6 feature map at 96 px).
+            A last stage of stride 1 keeps the depth and doubles the map's side (12x12 cells of
+            8 px) for TokenLearner to pick from, at 1.6x the update time (docs/EXPERIMENTS.md, series O).
         cnn_position_embedding: add a learned 2-D position embedding to the CNN's feature-map tokens
             before TokenLearner. TokenLearner pools tokens by content, so without positions its 8
             tokens cannot say *where* an object is; ViT patch tokens (CLIP) already carry positions.
@@ -143,6 +146,7 @@ class SurferConfig(PreTrainedConfig):
     vision_model_name: str = "openai/clip-vit-base-patch32"
     image_size: int = 224
     cnn_channels: tuple[int, ...] = (32, 64, 96, 128)
+    cnn_strides: tuple[int, ...] | None = None
     cnn_position_embedding: bool = True
     text_model_name: str = "openai/clip-vit-base-patch32"
     tokenizer_max_length: int = 32
@@ -267,6 +271,12 @@ class SurferConfig(PreTrainedConfig):
                 raise ValueError(f"`{name}` must be >= 0, got {getattr(self, name)}.")
         if self.vision_encoder == "cnn" and not self.cnn_channels:
             raise ValueError("`cnn_channels` must list at least one channel width for vision_encoder='cnn'.")
+        if self.cnn_strides is not None:
+            if len(self.cnn_strides) != len(self.cnn_channels):
+                raise ValueError(f"`cnn_strides` needs one stride per stage of `cnn_channels` "
+                                 f"({len(self.cnn_channels)}), got {list(self.cnn_strides)}.")
+            if any(st not in (1, 2) for st in self.cnn_strides):
+                raise ValueError(f"`cnn_strides` holds 1 or 2 per stage, got {list(self.cnn_strides)}.")
         if self.film_instruction and self.vision_encoder != "cnn":
             raise ValueError(f"`film_instruction` conditions the CNN's stages: it needs vision_encoder='cnn', "
                              f"got vision_encoder={self.vision_encoder!r} (valid: {list(VISION_ENCODERS)}).")

@@ -128,7 +128,7 @@ class ClipVisionBackbone(nn.Module):
 
 
 class ConvBackbone(nn.Module):
-    """Small CNN trained from scratch: stride-2 conv stages, GroupNorm (batch-size independent,
+    """Small CNN trained from scratch: strided conv stages (2 by default), GroupNorm (batch-size independent,
     so the EMA copy behaves like the online one); the final feature map cells are the tokens,
     each with a learned embedding of its grid position added (`position_embedding`), so that the
     tokens TokenLearner pools by content still say where in the image they come from.
@@ -138,20 +138,21 @@ class ConvBackbone(nn.Module):
     zero-initialised so that training starts from the unconditioned network."""
 
     def __init__(self, channels: tuple[int, ...], image_size: int, position_embedding: bool = True,
-                 film_dim: int | None = None):
+                 film_dim: int | None = None, strides: tuple[int, ...] | None = None):
         super().__init__()
+        strides = tuple(strides) if strides is not None else (2,) * len(channels)
         layers, c_in = [], 3
-        for i, c_out in enumerate(channels):
+        for i, (c_out, stride) in enumerate(zip(channels, strides, strict=True)):
             k = 5 if i == 0 else 3
             groups = 8 if c_out % 8 == 0 else 1
-            conv = nn.Conv2d(c_in, c_out, k, stride=2, padding=k // 2)
+            conv = nn.Conv2d(c_in, c_out, k, stride=stride, padding=k // 2)
             layers += [conv, nn.GroupNorm(groups, c_out), nn.GELU()]
             c_in = c_out
         self.net = nn.Sequential(*layers)
         self.out_dim = c_in
         side = image_size
-        for _ in channels:
-            side = (side + 1) // 2
+        for stride in strides:
+            side = (side + stride - 1) // stride
         self.n_patches = side * side
         self.prep = ImageNormalizer(image_size, (0.5, 0.5, 0.5), (0.25, 0.25, 0.25))
         self.position = nn.Parameter(torch.randn(1, self.n_patches, c_in) * 0.02) if position_embedding else None
@@ -185,7 +186,8 @@ def make_vision_backbone(config, from_config: bool = False) -> nn.Module:
         tower = config.vision_tower_config if from_config else None
         return ClipVisionBackbone(config.vision_model_name, config.image_size, tower)
     film_dim = config.dim_model if config.film_instruction else None  # the projected instruction
-    return ConvBackbone(tuple(config.cnn_channels), config.image_size, config.cnn_position_embedding, film_dim)
+    return ConvBackbone(tuple(config.cnn_channels), config.image_size, config.cnn_position_embedding, film_dim,
+                        config.cnn_strides)
 
 
 class TextEncoder(nn.Module):

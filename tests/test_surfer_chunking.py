@@ -149,6 +149,14 @@ def test_cnn_position_embedding_lets_pooled_tokens_say_where_things_are():
             assert moved < 1e-4
 
 
+def test_a_last_stage_of_stride_one_doubles_the_feature_maps_side():
+    for strides, side in ((None, 8), ((2, 2, 1), 16)):
+        cnn = ConvBackbone((8, 16, 16), image_size=64, position_embedding=True, strides=strides)
+        tokens = cnn(torch.rand(2, 3, 64, 64))
+        assert cnn.n_patches == side * side
+        assert tokens.shape == (2, side * side, 16)  # the position embedding matches the real map
+
+
 def test_a_batch_mixing_instructions_matches_each_sample_alone():
     policy, cfg, meta = _policy(chunk_size=2)
     batch, _, _ = tiny_batch(cfg, meta, batch_size=3, indices=[2, 14, 26])  # episodes 0, 1, 2

@@ -36,6 +36,8 @@ def test_registered_as_surfer():
         ("ema_momentum", 1.5, "ema_momentum"),
         ("n_action_bins", 1, "n_action_bins"),
         ("scene_loss_weight", -1.0, "scene_loss_weight"),
+        ("cnn_strides", (2, 2), "one stride per stage"),
+        ("cnn_strides", (2, 2, 3, 1), "1 or 2 per stage"),
     ],
 )
 def test_invalid_values_raise_clear_errors(field, value, message):
