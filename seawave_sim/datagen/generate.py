@@ -122,8 +122,19 @@ def _run_local(cfg: GenerateConfig, jobs, work: Path, progress: Progress) -> Non
                 raise
 
 
+def _exit_codes(procs, timeout: float = 10.0) -> list[int | None]:
+    """Each process's exit code, waiting for it to be known. The pool's own thread reaps its dead
+    workers concurrently, and a poll that loses that race reads None for a process already dead."""
+    deadline = time.monotonic() + timeout
+    for p in procs:
+        p.join(max(0.0, deadline - time.monotonic()))
+    while any(p.exitcode is None for p in procs) and time.monotonic() < deadline:
+        time.sleep(0.05)  # the other thread's reap sets the code
+    return [p.exitcode for p in procs]
+
+
 def _worker_died_message(procs, work: Path) -> str:
-    codes = sorted({p.exitcode for p in procs if p.exitcode not in (None, 0, -15)})  # -15: our own terminate()
+    codes = sorted({c for c in _exit_codes(procs) if c not in (None, 0, -15)})  # -15: our own terminate()
     why = f" (exit code {', '.join(map(str, codes))}; -9 is SIGKILL, e.g. the out-of-memory killer)" if codes else ""
     return (f"a generation worker process died{why}. The {len(committed_shards(work))} finished shards are kept: "
             "rerun the same command to resume from them (fewer --num_workers or a smaller --image_size "
