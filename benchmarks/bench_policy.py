@@ -1,6 +1,11 @@
 """CPU speed of the Surfer presets versus LeRobot's ACT at the same image size.
 
     python benchmarks/bench_policy.py [--threads 2] [--calls 30] [--train-steps 3]
+    python benchmarks/bench_policy.py --presets surfer_cpu --set cnn_strides='[2,2,2,1]' --set dim_model=256
+
+`--set KEY=VALUE` (repeatable) overrides a policy field of every preset benchmarked, the value read
+as JSON (a bare word is a string), so a `--policy.KEY=VALUE` training override can be priced before
+it is trained; the row is labelled with the overrides.
 
 For each preset (configs/surfer_paper.json, configs/surfer_cpu.json) it reports
   * `select_action` latency with the history full (median over --calls, model + pre/post
@@ -63,7 +68,23 @@ def random_clip_b32(folder: Path) -> str:
     return str(folder)
 
 
-def surfer_from_preset(name: str, clip_folder: str | None):
+def parse_overrides(pairs: list[str]) -> dict:
+    """`KEY=VALUE` strings -> {KEY: value}; a key SurferConfig lacks is refused, naming the valid ones."""
+    valid = sorted(SurferConfig.__dataclass_fields__)
+    overrides = {}
+    for pair in pairs:
+        key, sep, raw = pair.partition("=")
+        if not sep or key not in valid:
+            raise SystemExit(f"--set {pair!r}: expected KEY=VALUE with KEY one of the policy's fields: {', '.join(valid)}")
+        try:
+            value = json.loads(raw)
+        except json.JSONDecodeError:
+            value = raw
+        overrides[key] = tuple(value) if isinstance(value, list) else value
+    return overrides
+
+
+def surfer_from_preset(name: str, clip_folder: str | None, overrides: dict | None = None):
     policy_cfg = json.loads((CONFIGS / name).read_text())["policy"]
     policy_cfg.pop("type")
     if clip_folder is not None and policy_cfg["vision_encoder"] == "clip":
@@ -73,6 +94,7 @@ def surfer_from_preset(name: str, clip_folder: str | None):
     for key in ("optimizer_betas", "cnn_channels"):
         if key in policy_cfg:
             policy_cfg[key] = tuple(policy_cfg[key])
+    policy_cfg.update(overrides or {})
     cfg = SurferConfig(**policy_cfg)
     return SurferPolicy(cfg), cfg
 
@@ -172,7 +194,11 @@ def main():
     parser.add_argument("--calls", type=int, default=30)
     parser.add_argument("--train-steps", type=int, default=5)
     parser.add_argument("--presets", nargs="+", default=["surfer_paper", "surfer_cpu"])
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="override a policy field of every preset (JSON value), e.g. cnn_strides=[2,2,2,1]")
     args = parser.parse_args()
+    overrides = parse_overrides(args.set)
+    label = "".join(f" {k}={json.dumps(list(v) if isinstance(v, tuple) else v)}" for k, v in overrides.items())
     torch.set_num_threads(args.threads)
     torch.manual_seed(0)
     print(f"torch {torch.__version__}, {args.threads} threads, load average {os.getloadavg()[0]:.2f}, "
@@ -181,7 +207,7 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         clip = random_clip_b32(Path(tmp) / "clip_b32") if "surfer_paper" in args.presets else None
         for name in args.presets:
-            policy, cfg = surfer_from_preset(f"{name}.json", clip)
+            policy, cfg = surfer_from_preset(f"{name}.json", clip, overrides)
             batch_size = json.loads((CONFIGS / f"{name}.json").read_text())["batch_size"]
             batch_size = min(batch_size, 8 if cfg.vision_encoder == "clip" else 32)
             n_params = sum(p.numel() for p in policy.parameters())
@@ -192,6 +218,7 @@ def main():
             act, act_cfg = act_policy(cfg.image_size)
             act_lat = act_latency(act, act_cfg, cfg.image_size, args.calls)
             act_sps = act_train_sps(act, act_cfg, batch_size, args.train_steps, cfg.image_size)
+            name = name + label
             rows.append((name, cfg.image_size, n_params, lat, first, predict, q_lat, sps, batch_size, act_lat, act_sps))
             print(f"{name}: params {n_params / 1e6:.1f}M, select_action {lat:.1f} ms (first of episode "
                   f"{first:.1f} ms, a call that predicts {predict:.1f} ms, int8 {q_lat:.1f} ms), train {sps:.1f} samples/s @bs{batch_size}; "

@@ -264,3 +264,23 @@ def test_generate_names_a_full_disk_and_nothing_else_as_one(error, says, not_say
     code = cli.main([f"--root={tmp_path / 'ds'}", "--repo_id=local/x", "--num_episodes=1", "--levels=[1]"])
     err = capsys.readouterr().err
     assert code == 1 and says in err and not_says not in err and "resume" in err
+
+
+def test_bench_policy_refuses_an_override_the_policy_lacks_before_building_anything():
+    p = subprocess.run([sys.executable, str(REPO / "benchmarks/bench_policy.py"), "--presets", "surfer_cpu",
+                        "--set", "cnn_stride=[2,2,2,1]"], capture_output=True, text=True, timeout=300, check=False)
+    assert p.returncode != 0
+    assert "cnn_stride=[2,2,2,1]" in p.stderr and "cnn_strides" in p.stderr and "dim_model" in p.stderr
+    assert "select_action" not in p.stdout  # refused before the first preset was timed
+
+
+def test_bench_policy_overrides_are_json_values_on_the_preset():
+    sys.path.insert(0, str(REPO / "benchmarks"))
+    try:
+        import bench_policy
+    finally:
+        sys.path.pop(0)
+    overrides = bench_policy.parse_overrides(["cnn_strides=[2,2,2,1]", "dim_model=256", "fusion=concat"])
+    assert overrides == {"cnn_strides": (2, 2, 2, 1), "dim_model": 256, "fusion": "concat"}
+    _, cfg = bench_policy.surfer_from_preset("surfer_cpu.json", None, overrides)
+    assert cfg.cnn_strides == (2, 2, 2, 1) and cfg.dim_model == 256 and cfg.fusion == "concat"
