@@ -3,8 +3,8 @@
     python benchmarks/bench_policy.py [--threads 2] [--calls 30] [--train-steps 3]
     python benchmarks/bench_policy.py --presets surfer_cpu --set cnn_strides='[2,2,2,1]' --set dim_model=256
 
-`--set KEY=VALUE` (repeatable) overrides a policy field of every preset benchmarked, the value read
-as JSON (a bare word is a string), so a `--policy.KEY=VALUE` training override can be priced before
+`--set KEY=VALUE` (repeatable) overrides a policy field of every preset benchmarked, the value decoded
+to the field's type by draccus as `lerobot-train --policy.KEY=VALUE` does, so a `--policy.KEY=VALUE` training override can be priced before
 it is trained; the row is labelled with the overrides.
 
 For each preset (configs/surfer_paper.json, configs/surfer_cpu.json) it reports
@@ -28,6 +28,7 @@ import os
 import statistics
 import tempfile
 import time
+import typing
 from pathlib import Path
 
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
@@ -69,7 +70,13 @@ def random_clip_b32(folder: Path) -> str:
 
 
 def parse_overrides(pairs: list[str]) -> dict:
-    """`KEY=VALUE` strings -> {KEY: value}; a key SurferConfig lacks is refused, naming the valid ones."""
+    """`KEY=VALUE` strings -> {KEY: value}, each value decoded by draccus to its SurferConfig field's
+    type, as `lerobot-train --policy.KEY=VALUE` decodes it; a key SurferConfig lacks is refused,
+    naming the valid ones."""
+    import draccus
+    import yaml
+
+    types = typing.get_type_hints(SurferConfig)
     valid = sorted(SurferConfig.__dataclass_fields__)
     overrides = {}
     for pair in pairs:
@@ -77,10 +84,9 @@ def parse_overrides(pairs: list[str]) -> dict:
         if not sep or key not in valid:
             raise SystemExit(f"--set {pair!r}: expected KEY=VALUE with KEY one of the policy's fields: {', '.join(valid)}")
         try:
-            value = json.loads(raw)
-        except json.JSONDecodeError:
-            value = raw
-        overrides[key] = tuple(value) if isinstance(value, list) else value
+            overrides[key] = draccus.decode(types[key], yaml.safe_load(raw))
+        except Exception as err:  # draccus's DecodingError, yaml's ScannerError: both say what failed
+            raise SystemExit(f"--set {pair!r}: {err}") from None
     return overrides
 
 
@@ -195,10 +201,10 @@ def main():
     parser.add_argument("--train-steps", type=int, default=5)
     parser.add_argument("--presets", nargs="+", default=["surfer_paper", "surfer_cpu"])
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                        help="override a policy field of every preset (JSON value), e.g. cnn_strides=[2,2,2,1]")
+                        help="override a policy field of every preset (as --policy.KEY=VALUE), e.g. cnn_strides=[2,2,2,1]")
     args = parser.parse_args()
     overrides = parse_overrides(args.set)
-    label = "".join(f" {k}={json.dumps(list(v) if isinstance(v, tuple) else v)}" for k, v in overrides.items())
+    label = "".join(f" {pair}" for pair in args.set)
     torch.set_num_threads(args.threads)
     torch.manual_seed(0)
     print(f"torch {torch.__version__}, {args.threads} threads, load average {os.getloadavg()[0]:.2f}, "

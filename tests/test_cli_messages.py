@@ -274,13 +274,18 @@ def test_bench_policy_refuses_an_override_the_policy_lacks_before_building_anyth
     assert "select_action" not in p.stdout  # refused before the first preset was timed
 
 
-def test_bench_policy_overrides_are_json_values_on_the_preset():
+def test_bench_policy_overrides_are_decoded_as_lerobot_train_decodes_them():
     sys.path.insert(0, str(REPO / "benchmarks"))
     try:
         import bench_policy
     finally:
         sys.path.pop(0)
-    overrides = bench_policy.parse_overrides(["cnn_strides=[2,2,2,1]", "dim_model=256", "fusion=concat"])
-    assert overrides == {"cnn_strides": (2, 2, 2, 1), "dim_model": 256, "fusion": "concat"}
-    _, cfg = bench_policy.surfer_from_preset("surfer_cpu.json", None, overrides)
+    overrides = bench_policy.parse_overrides(["cnn_strides=[2,2,2,1]", "dim_model=256", "fusion=concat",
+                                              "use_scene_prediction=false", 'cameras=["wrist"]'])
+    assert overrides == {"cnn_strides": (2, 2, 2, 1), "dim_model": 256, "fusion": "concat",
+                         "use_scene_prediction": False, "cameras": ["wrist"]}
+    _, cfg = bench_policy.surfer_from_preset("surfer_cpu.json", None, {k: overrides[k] for k in list(overrides)[:4]})
     assert cfg.cnn_strides == (2, 2, 2, 1) and cfg.dim_model == 256 and cfg.fusion == "concat"
+    assert not cfg.use_scene_prediction
+    with pytest.raises(SystemExit, match="dim_model=abc"):
+        bench_policy.parse_overrides(["dim_model=abc"])
