@@ -109,6 +109,11 @@ class SurferConfig(PreTrainedConfig):
             as the original release).
         action_loss: the continuous head's loss, "mse" (the paper) or "l1" (ACT's: the median of the
             demonstrations' actions rather than their mean, sharper where they disagree).
+        action_loss_weights: None (every action dimension counts alike, the paper) or one weight >= 0
+            per action dimension, the action loss being their weighted mean. In normalised units a
+            dimension whose demonstrations are only corrective noise (SeaWave's roll and pitch: 0.002-
+            0.005 rad a step) weighs as much as the motion; [1, 1, 1, 0.1, 0.1, 1, 1] mutes roll and
+            pitch to a tenth while still training them towards their mean (series Q).
         target_loss_weight: weight of an auxiliary loss (not in the paper; 0 = off) that asks the AP
             module's pooled output to say where the instruction's objects are relative to the hand
             (target and reference offsets, masked where absent), so the image path must carry *where*.
@@ -184,6 +189,7 @@ class SurferConfig(PreTrainedConfig):
     temporal_ensemble_coeff: float | None = None
     action_head: str = "continuous"
     action_loss: str = "mse"
+    action_loss_weights: list[float] | None = None
     n_action_bins: int = 256
     action_bin_limit: float = 3.0
     target_loss_weight: float = 0.0
@@ -252,6 +258,10 @@ class SurferConfig(PreTrainedConfig):
                 raise ValueError(f"`{name}` must be in [0, 1), got {getattr(self, name)}.")
         if not 0.0 <= self.ema_momentum <= 1.0:
             raise ValueError(f"`ema_momentum` must be in [0, 1], got {self.ema_momentum}.")
+        if self.action_loss_weights is not None and (
+                any(w < 0 for w in self.action_loss_weights) or sum(self.action_loss_weights) <= 0):
+            raise ValueError(f"`action_loss_weights` must be weights >= 0, not all 0, one per action "
+                             f"dimension; got {list(self.action_loss_weights)}.")
         if self.n_action_bins < 2:
             raise ValueError(f"`n_action_bins` must be >= 2, got {self.n_action_bins}.")
         if self.action_bin_limit <= 0:
@@ -334,6 +344,9 @@ class SurferConfig(PreTrainedConfig):
             raise ValueError("Surfer needs a 1-D 'action' output.")
         if self.action_feature.type is not FeatureType.ACTION:
             raise ValueError("'action' must be an ACTION feature.")
+        if self.action_loss_weights is not None and len(self.action_loss_weights) != action.shape[0]:
+            raise ValueError(f"`action_loss_weights` needs one weight per action dimension ({action.shape[0]}), "
+                             f"got {len(self.action_loss_weights)}: {list(self.action_loss_weights)}.")
 
     def _select_cameras(self) -> None:
         """Keep only the named cameras' image inputs (the dataset may hold more)."""

@@ -150,8 +150,10 @@ class SurferPolicy(PreTrainedPolicy):
         k = self.config.n_obs_steps
         images = [batch[key] for key in self.image_keys]
         states = batch[OBS_STATE]
+        # Each input on its own: LeRobot's dataset gives one-frame images without the time axis
+        # that it keeps on the state.
+        images = [im.unsqueeze(1).expand(-1, k, *im.shape[1:]) if im.ndim == 4 else im for im in images]
         if states.ndim == 2:
-            images = [im.unsqueeze(1).expand(-1, k, *im.shape[1:]) for im in images]
             states = states.unsqueeze(1).expand(-1, k, -1)
         b = states.shape[0]
         text = self.model.encode_instruction(batch[OBS_LANGUAGE_TOKENS], batch[OBS_LANGUAGE_ATTENTION_MASK])
@@ -333,10 +335,15 @@ class SurferModel(nn.Module):
                              f"{self.config.chunk_size}: build it with the policy's action_delta_indices")
         if self.action_head.discrete:
             bins = self.action_head.to_bins(target_action)
-            per_step = F.cross_entropy(head_out.permute(0, 3, 1, 2), bins, reduction="none").mean(-1)
+            per_dim = F.cross_entropy(head_out.permute(0, 3, 1, 2), bins, reduction="none")
         else:
             loss = F.l1_loss if self.config.action_loss == "l1" else F.mse_loss
-            per_step = loss(head_out, target_action, reduction="none").mean(-1)
+            per_dim = loss(head_out, target_action, reduction="none")
+        if self.config.action_loss_weights is None:
+            per_step = per_dim.mean(-1)
+        else:
+            weights = per_dim.new_tensor(self.config.action_loss_weights)
+            per_step = (per_dim * weights).sum(-1) / weights.sum()
         if "action_is_pad" in batch:  # actions past the episode end do not count
             valid_steps = (~batch["action_is_pad"][:, : self.config.chunk_size]).float()
         else:

@@ -35,6 +35,8 @@ def test_registered_as_surfer():
         ("dropout", 1.5, "dropout"),
         ("ema_momentum", 1.5, "ema_momentum"),
         ("n_action_bins", 1, "n_action_bins"),
+        ("action_loss_weights", [1, 1, 1, -0.1, 0.1, 1, 1], "weights >= 0"),
+        ("action_loss_weights", [0.0] * 7, "not all 0"),
         ("scene_loss_weight", -1.0, "scene_loss_weight"),
         ("cnn_strides", (2, 2), "one stride per stage"),
         ("cnn_strides", (2, 2, 3, 1), "1 or 2 per stage"),
@@ -84,6 +86,17 @@ def test_cameras_selects_the_image_inputs_and_names_the_available_ones():
     assert len(SurferConfig(device="cpu", input_features=_two_camera_features()).image_features) == 2
     bad = SurferConfig(device="cpu", cameras=("side",), input_features=_two_camera_features())
     with pytest.raises(ValueError, match=r"available: \['front', 'wrist'\]"):
+        bad.validate_features()
+
+
+def test_action_loss_weights_need_one_weight_per_action_dimension():
+    action = {"action": PolicyFeature(type=FeatureType.ACTION, shape=(7,))}
+    ok = SurferConfig(device="cpu", input_features=_two_camera_features(), output_features=action,
+                      action_loss_weights=[1, 1, 1, 0.1, 0.1, 1, 1])
+    ok.validate_features()
+    bad = SurferConfig(device="cpu", input_features=_two_camera_features(), output_features=action,
+                       action_loss_weights=[1, 1, 1])
+    with pytest.raises(ValueError, match=r"one weight per action dimension \(7\), got 3"):
         bad.validate_features()
 
 

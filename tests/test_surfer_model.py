@@ -254,6 +254,33 @@ def test_action_loss_l1_is_the_mean_absolute_error_of_the_chunk():
     assert not torch.allclose(expected[mse_policy], expected[l1_policy])
 
 
+def test_action_loss_weights_make_the_loss_their_weighted_mean_over_the_dimensions():
+    plain, cfg, meta = _policy(chunk_size=3, n_action_steps=3)
+    weights = [1.0, 0.0, 0.0, 0.1, 0.1, 0.0, 2.0]
+    weighted, _, _ = _policy(chunk_size=3, n_action_steps=3, action_loss_weights=weights)  # same weights
+    batch, _, _ = tiny_batch(cfg, meta, batch_size=4)
+    for p in (plain, weighted):
+        p.eval()
+    with torch.no_grad():
+        sq = (plain.predict_action_chunk(batch) - batch["action"][:, :3]) ** 2
+        valid = (~batch["action_is_pad"][:, :3]).float() if "action_is_pad" in batch else torch.ones(sq.shape[:2])
+        per_step = (sq * torch.tensor(weights)).sum(-1) / sum(weights)
+        expected = (per_step * valid).sum(1) / valid.sum(1)
+        act, _, _ = _losses(weighted, batch)
+        unweighted, _, _ = _losses(plain, batch)
+    assert torch.allclose(act, expected, atol=1e-5)
+    assert not torch.allclose(act, unweighted)
+
+
+def test_predict_action_chunk_reads_a_training_batch_whose_images_lack_the_time_axis():
+    # k = 1 without scene prediction: LeRobot's dataset drops the images' time axis and keeps the state's.
+    policy, cfg, meta = _policy(n_obs_steps=1, use_scene_prediction=False, chunk_size=3, n_action_steps=3)
+    batch, _, _ = tiny_batch(cfg, meta, batch_size=2)
+    assert batch[IMG].ndim == 4 and batch[STATE].ndim == 3
+    with_axis = dict(batch, **{IMG: batch[IMG].unsqueeze(1)})
+    assert torch.allclose(policy.predict_action_chunk(batch), policy.predict_action_chunk(with_axis))
+
+
 def _tokens_for(policy, image, texts):
     """Frame tokens of one image under each instruction in `texts`."""
     from lerobot_surfer.processor_surfer import SurferTokenizerProcessorStep

@@ -1,0 +1,135 @@
+"""How well checkpoints fit each skill's demonstrations, offline (docs/EXPERIMENTS.md, series Q).
+
+    OMP_NUM_THREADS=1 python scripts/loss_by_skill.py DATASET_ROOT CKPT [CKPT ...] [--per_skill=40] [--every=2] [--skills=a,b]
+    OMP_NUM_THREADS=1 python scripts/loss_by_skill.py DATASET_ROOT CKPT [CKPT ...] --grads=N [--skills=a,b]
+
+For every skill in DATASET_ROOT (its `meta/seawave_episodes.jsonl` says which episode is which
+skill), the first `--per_skill` episodes, every `--every`-th frame: each checkpoint's predicted
+action chunk (eval mode: no dropout, no random shift) against the demonstration's, as the mean
+squared error in the checkpoint's normalised action units over the chunk's real (unpadded) steps,
+per action dimension. On a held-out dataset (scenes no checkpoint trained on) this is the offline
+half of "does the mix cost a skill": a specialist and a mixed policy that fit a skill's held-out
+actions equally well fail it in closed loop for another reason than fitting.
+
+`--grads=N`: on N random training batches of 32 frames (of those episodes), how much of L_act's
+gradient each action dimension's term carries (the norm of its gradient over every trained
+parameter, over the norm of L_act's): a dimension the policy cannot predict but whose term carries
+a large share is noise steering the whole network.
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import json
+import pathlib
+import sys
+
+import torch
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from diagnose_policy import _wrist, pol, training_dataset  # noqa: E402  (threads, offline HF, EGL set there)
+
+from seawave_sim.lerobot_env import SeaWaveEnvConfig  # noqa: E402
+
+DIMS = ("x", "y", "z", "roll", "pitch", "yaw", "grip")
+
+
+def skill_episodes(root: str, per_skill: int) -> dict[str, list[int]]:
+    rows = [json.loads(line) for line in open(pathlib.Path(root) / "meta" / "seawave_episodes.jsonl")]
+    by_skill: dict[str, list[int]] = collections.defaultdict(list)
+    for r in rows:
+        if len(by_skill[r["skill"]]) < per_skill:
+            by_skill[r["skill"]].append(r["episode_index"])
+    return dict(sorted(by_skill.items()))
+
+
+def chunk_errors(ckpt: str, root: str, episodes: list[int], every: int) -> torch.Tensor:
+    """(frames, 7) squared errors averaged over each frame's unpadded chunk steps."""
+    from lerobot.utils.constants import ACTION
+
+    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", wrist_camera=_wrist(ckpt)), None)
+    policy, pre = lp.policy, lp.processors["preprocessor"]
+    ds = training_dataset(policy, root, episodes)
+    keep = list(range(0, len(ds), every))
+    out = []
+    for start in range(0, len(keep), 32):
+        items = [ds[i] for i in keep[start:start + 32]]
+        batch = {k: torch.stack([it[k] for it in items]) for k in items[0] if isinstance(items[0][k], torch.Tensor)}
+        batch["task"] = [it["task"] for it in items]
+        batch = pre(batch)
+        with torch.inference_mode():
+            pred = policy.predict_action_chunk(batch)
+        true, real = batch[ACTION], ~batch["action_is_pad"]
+        sq = (pred - true[:, : pred.shape[1]]) ** 2 * real[:, : pred.shape[1], None]
+        out.append(sq.sum(1) / real[:, : pred.shape[1]].sum(1, keepdim=True).clamp(min=1))
+    return torch.cat(out)
+
+
+def gradient_shares(ckpt: str, root: str, episodes: list[int], n_batches: int) -> torch.Tensor:
+    """(n_batches, 7): the norm of the gradient of each action dimension's term of L_act (its loss
+    / 7) over every trained parameter, as a fraction of the norm of L_act's gradient, on random batches of 32 frames in
+    training mode (dropout, random shift), as one lerobot-train update sees them."""
+    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", wrist_camera=_wrist(ckpt)), None)
+    policy, pre = lp.policy, lp.processors["preprocessor"]
+    ds = training_dataset(policy, root, episodes)
+    gen = torch.Generator().manual_seed(0)
+    params = [p for p in policy.parameters() if p.requires_grad]
+    cfg, shares = policy.model.config, []
+    for _ in range(n_batches):
+        items = [ds[int(i)] for i in torch.randint(len(ds), (32,), generator=gen)]
+        batch = {k: torch.stack([it[k] for it in items]) for k in items[0] if isinstance(items[0][k], torch.Tensor)}
+        batch["task"] = [it["task"] for it in items]
+        batch = pre(batch)
+        policy.train()
+        norms = []
+        for dim in [None, *range(len(DIMS))]:  # one-hot loss weights: that dimension's share of L_act
+            cfg.action_loss_weights = None if dim is None else [float(d == dim) / len(DIMS) for d in range(len(DIMS))]
+            torch.manual_seed(1)  # the same dropout and shift for every dimension
+            act, _, _ = policy.model.losses(batch, policy._training_images(batch), policy._pad_mask(batch))
+            grads = torch.autograd.grad(act.mean(), params, allow_unused=True)
+            norms.append(torch.sqrt(sum(g.pow(2).sum() for g in grads if g is not None)))
+        shares.append(torch.stack(norms[1:]) / len(DIMS) / norms[0])  # L_act is the mean over dimensions
+    return torch.stack(shares)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("root")
+    ap.add_argument("ckpts", nargs="+")
+    ap.add_argument("--per_skill", type=int, default=40)
+    ap.add_argument("--every", type=int, default=2)
+    ap.add_argument("--skills", default="", help="comma-separated skills to keep (default: every skill in the dataset)")
+    ap.add_argument("--grads", type=int, default=0, metavar="N",
+                    help="instead: each action dimension's share of the L_act gradient on N training batches")
+    args = ap.parse_args()
+    missing = [c for c in args.ckpts if not (pathlib.Path(c) / "config.json").is_file()]
+    if missing:
+        sys.exit(f"not a checkpoint folder (no config.json): {missing}")
+    by_skill = skill_episodes(args.root, args.per_skill)
+    if args.skills:
+        unknown = sorted(set(args.skills.split(",")) - set(by_skill))
+        if unknown:
+            sys.exit(f"--skills: {unknown} not in {args.root}; it holds {sorted(by_skill)}")
+        by_skill = {k: v for k, v in by_skill.items() if k in args.skills.split(",")}
+    if args.grads:
+        episodes = sorted(e for eps in by_skill.values() for e in eps)
+        print("| checkpoint | batches | " + " | ".join(DIMS) + " |  (gradient norm of the dimension's loss / of L_act's, median)")
+        print("|---|---|" + "---|" * len(DIMS))
+        for ckpt in args.ckpts:
+            med = gradient_shares(ckpt, args.root, episodes, args.grads).median(0).values
+            print(f"| {ckpt} | {args.grads} | " + " | ".join(f"{v:.2f}" for v in med) + " |", flush=True)
+        return
+    print(f"{args.root}: " + ", ".join(f"{s} {len(e)}" for s, e in by_skill.items()) + f" episodes, every {args.every}th frame")
+    print("| checkpoint | skill | frames | mean | " + " | ".join(DIMS) + " |")
+    print("|---|---|---|---|" + "---|" * len(DIMS))
+    for ckpt in args.ckpts:
+        for skill, eps in by_skill.items():
+            err = chunk_errors(ckpt, args.root, eps, args.every)
+            per_dim = err.mean(0)
+            print(f"| {ckpt} | {skill} | {len(err)} | {per_dim.mean():.3f} | "
+                  + " | ".join(f"{v:.3f}" for v in per_dim) + " |", flush=True)
+
+
+if __name__ == "__main__":
+    main()
