@@ -317,19 +317,25 @@ def training_dataset(policy, root: str, episodes: list[int]) -> LeRobotDataset:
     return LeRobotDataset("local/diagnose", root=root, episodes=episodes, delta_timestamps=deltas)
 
 
+def training_batch(ds: LeRobotDataset, indices, pre) -> dict:
+    """Dataset items as one preprocessed batch, as lerobot-train's data loader and the policy's
+    preprocessor hand it to the policy (tensors stacked, task strings listed)."""
+    items = [ds[int(i)] for i in indices]
+    batch = {k: torch.stack([it[k] for it in items]) for k in items[0] if isinstance(items[0][k], torch.Tensor)}
+    batch["task"] = [it["task"] for it in items]
+    return pre(batch)
+
+
 def fit(ckpt: str, root: str, first: int, n: int) -> None:
     from lerobot.utils.constants import ACTION
 
-    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1"), None)
+    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", wrist_camera=_wrist(ckpt)), None)
     policy, pre = lp.policy, lp.processors["preprocessor"]
     ds = training_dataset(policy, root, list(range(first, first + n)))
     keep = [i for i in range(len(ds)) if int(ds.hf_dataset[i]["frame_index"]) < 14]
     pred, true = [], []
     for start in range(0, len(keep), 32):
-        items = [ds[i] for i in keep[start:start + 32]]
-        batch = {k: torch.stack([it[k] for it in items]) for k in items[0] if isinstance(items[0][k], torch.Tensor)}
-        batch["task"] = [it["task"] for it in items]
-        batch = pre(batch)
+        batch = training_batch(ds, keep[start:start + 32], pre)
         with torch.inference_mode():
             pred.append(policy.predict_action_chunk(batch)[:, 0, :2])
         true.append(batch[ACTION][:, 0, :2])
@@ -459,16 +465,13 @@ def where(ckpt: str, skill: str, n: int, size: int, root: str | None = None) -> 
 
 
 def grads(ckpt: str, root: str) -> None:
-    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1"), None)
+    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", wrist_camera=_wrist(ckpt)), None)
     policy, pre = lp.policy, lp.processors["preprocessor"]
     ds = training_dataset(policy, root, list(range(40)))
-    items = [ds[int(i)] for i in np.random.default_rng(0).choice(len(ds), 32, replace=False)]
-    batch = {k: torch.stack([it[k] for it in items]) for k in items[0] if isinstance(items[0][k], torch.Tensor)}
-    batch["task"] = [it["task"] for it in items]
-    batch = pre(batch)
+    batch = training_batch(ds, np.random.default_rng(0).choice(len(ds), 32, replace=False), pre)
     policy.train()
     torch.manual_seed(0)  # dropout and random shift: the same draw on every run
-    act, scene, info = policy.model.losses(batch, [batch[k] for k in policy.image_keys], policy._pad_mask(batch))
+    act, scene, info = policy.model.losses(batch, policy._training_images(batch), policy._pad_mask(batch))
     print({k: round(v, 4) for k, v in info.items()})
     for name, loss in (("L_act", act.mean()), ("L_scene", None if scene is None else scene.mean())):
         if loss is None:

@@ -28,7 +28,7 @@ import sys
 import torch
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from diagnose_policy import _wrist, pol, training_dataset  # noqa: E402  (threads, offline HF, EGL set there)
+from diagnose_policy import _wrist, pol, training_batch, training_dataset  # noqa: E402  (threads, offline HF, EGL set there)
 
 from seawave_sim.lerobot_env import SeaWaveEnvConfig  # noqa: E402
 
@@ -54,10 +54,7 @@ def chunk_errors(ckpt: str, root: str, episodes: list[int], every: int) -> torch
     keep = list(range(0, len(ds), every))
     out = []
     for start in range(0, len(keep), 32):
-        items = [ds[i] for i in keep[start:start + 32]]
-        batch = {k: torch.stack([it[k] for it in items]) for k in items[0] if isinstance(items[0][k], torch.Tensor)}
-        batch["task"] = [it["task"] for it in items]
-        batch = pre(batch)
+        batch = training_batch(ds, keep[start:start + 32], pre)
         with torch.inference_mode():
             pred = policy.predict_action_chunk(batch)
         true, real = batch[ACTION], ~batch["action_is_pad"]
@@ -77,10 +74,7 @@ def gradient_shares(ckpt: str, root: str, episodes: list[int], n_batches: int) -
     params = [p for p in policy.parameters() if p.requires_grad]
     cfg, shares = policy.model.config, []
     for _ in range(n_batches):
-        items = [ds[int(i)] for i in torch.randint(len(ds), (32,), generator=gen)]
-        batch = {k: torch.stack([it[k] for it in items]) for k in items[0] if isinstance(items[0][k], torch.Tensor)}
-        batch["task"] = [it["task"] for it in items]
-        batch = pre(batch)
+        batch = training_batch(ds, torch.randint(len(ds), (32,), generator=gen), pre)
         policy.train()
         norms = []
         for dim in [None, *range(len(DIMS))]:  # one-hot loss weights: that dimension's share of L_act
