@@ -318,12 +318,9 @@ def training_dataset(policy, root: str, episodes: list[int]) -> LeRobotDataset:
 
 
 def training_batch(ds: LeRobotDataset, indices, pre) -> dict:
-    """Dataset items as one preprocessed batch, as lerobot-train's data loader and the policy's
-    preprocessor hand it to the policy (tensors stacked, task strings listed)."""
-    items = [ds[int(i)] for i in indices]
-    batch = {k: torch.stack([it[k] for it in items]) for k in items[0] if isinstance(items[0][k], torch.Tensor)}
-    batch["task"] = [it["task"] for it in items]
-    return pre(batch)
+    """Dataset items as one preprocessed batch, collated as lerobot-train's DataLoader does and
+    passed through the policy's preprocessor."""
+    return pre(torch.utils.data.default_collate([ds[int(i)] for i in indices]))
 
 
 def fit(ckpt: str, root: str, first: int, n: int) -> None:

@@ -77,8 +77,8 @@ def gradient_shares(ckpt: str, root: str, episodes: list[int], n_batches: int) -
         batch = training_batch(ds, torch.randint(len(ds), (32,), generator=gen), pre)
         policy.train()
         norms = []
-        for dim in [None, *range(len(DIMS))]:  # one-hot loss weights: that dimension's share of L_act
-            cfg.action_loss_weights = None if dim is None else [float(d == dim) / len(DIMS) for d in range(len(DIMS))]
+        for dim in [None, *range(len(DIMS))]:  # one-hot loss weights: that dimension's loss alone
+            cfg.action_loss_weights = None if dim is None else [float(d == dim) for d in range(len(DIMS))]
             torch.manual_seed(1)  # the same dropout and shift for every dimension
             act, _, _ = policy.model.losses(batch, policy._training_images(batch), policy._pad_mask(batch))
             grads = torch.autograd.grad(act.mean(), params, allow_unused=True)
