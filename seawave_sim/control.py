@@ -27,6 +27,9 @@ ACTION_LOW = np.array([-MAX_DPOS] * 3 + [-MAX_DROT] * 3 + [0.0], dtype=np.float3
 ACTION_HIGH = np.array([MAX_DPOS] * 3 + [MAX_DROT] * 3 + [1.0], dtype=np.float32)
 R_DOWN = np.diag([1.0, -1.0, -1.0])  # TCP orientation of robot.Q_HOME
 LEASH_POS, LEASH_ROT = 0.06, 0.4
+# What an expert's rotation command is the step from: the measured TCP orientation, or the
+# controller's commanded target orientation (which the actions integrate).
+ORIENTATION_REFERENCES = ("measured", "commanded")
 # Where the TCP may be commanded (m, base frame); the floor is raised to the table top + 4 mm
 # (the fingertips reach 2 mm below the TCP) by the simulation, which knows the table.
 TCP_BOUNDS_LOW = np.array([0.15, -0.55, -0.1])

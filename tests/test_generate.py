@@ -82,6 +82,8 @@ def test_resume_extends_and_a_rerun_adds_nothing(dataset, tmp_path):
     assert s["episodes"] == 3
     with pytest.raises(ConfigError, match="different settings"):
         generate(small(copy, num_episodes=3, seed=7))
+    with pytest.raises(ConfigError, match="expert_orientation"):  # other actions: not the same dataset
+        generate(small(copy, num_episodes=4, expert_orientation="commanded"))
 
 
 def test_write_error_leaves_finished_episodes_readable_and_resumes(tmp_path, monkeypatch):
@@ -127,6 +129,7 @@ def test_shards_merge_without_ray(tmp_path):
     ("--num_episodes=0", "--num_episodes must be >= 1"),
     ("--repo_id=noslash", "--repo_id must look like"),
     ("--backend=ray", "needs Ray"),
+    ("--expert_orientation=target", "--expert_orientation must be one of ['measured', 'commanded']"),
 ])
 def test_invalid_flags_fail_before_any_work(tmp_path, flag, msg):
     from seawave_sim.datagen.cli import main
@@ -167,7 +170,8 @@ def _flag_kw(flag):
     import draccus
 
     parsed = draccus.parse(config_class=GenerateConfig, args=[flag])
-    return {k: getattr(parsed, k) for k in ("skills", "levels", "fps", "num_episodes", "repo_id", "backend")}
+    return {k: getattr(parsed, k) for k in ("skills", "levels", "fps", "num_episodes", "repo_id", "backend",
+                                             "expert_orientation")}
 
 
 def test_two_worker_processes_give_the_same_episodes(dataset, tmp_path):

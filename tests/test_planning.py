@@ -9,11 +9,12 @@ import numpy as np
 import pytest
 
 from seawave_sim import robot
-from seawave_sim.control import MAX_DPOS, MAX_DROT, R_DOWN, rot_z
+from seawave_sim.control import MAX_DPOS, MAX_DROT, ORIENTATION_REFERENCES, R_DOWN, rot_z
 from seawave_sim.env import SeaWaveEnv
 from seawave_sim.planning import (
     IKSolver,
     PlannedExpert,
+    PlannerConfig,
     PlanningFailed,
     SceneCollisionChecker,
     plan_joint_path,
@@ -99,6 +100,35 @@ def test_planned_expert_succeeds_within_the_action_limits(skill, seed):
     assert info["is_success"]
     assert ex.stats["segments_planned"] >= 1 and ex.stats["collision_checks"] > 0
     assert np.abs(actions[:, :3]).max() <= MAX_DPOS + 1e-6 and np.abs(actions[:, 3:6]).max() <= MAX_DROT + 1e-6
+
+
+def test_commanded_orientation_reference_holds_roll_and_pitch_without_tracking_corrections():
+    """With the rotation measured from the controller's target, a top-down pick commands no roll or
+    pitch at all, and the arm still holds the gripper level (measured on the TCP) and picks."""
+    runs = {}
+    for ref in ORIENTATION_REFERENCES:
+        env = SeaWaveEnv(level=1, skills=["pick"], image_size=32)
+        env.reset(seed=1)
+        plan = env.skill.expert_plan(env.sim, env.target_index, env.reference_index)
+        ex = PlannedExpert(env.sim, plan, env.target_index, PlannerConfig(orientation_reference=ref))
+        tilt = []
+        actions = []
+        for _ in range(100):
+            a = ex.act()
+            actions.append(a)
+            _, _, term, trunc, info = env.step(a)
+            tilt.append(np.abs(env.sim.controller.state()[3:5]).max())
+            if term or trunc:
+                break
+        env.close()
+        runs[ref] = (np.array(actions), info["is_success"], max(tilt))
+    measured, commanded = runs["measured"], runs["commanded"]
+    assert measured[1] and commanded[1]
+    assert np.abs(measured[0][:, 3:5]).max() > 1e-3  # the tracking corrections this option removes
+    assert np.abs(commanded[0][:, 3:5]).max() < 1e-9
+    assert commanded[2] < 0.05  # rad: the gripper stays level without them
+    with pytest.raises(ValueError, match="measured.*commanded"):
+        PlannerConfig(orientation_reference="target")
 
 
 def test_unreachable_or_unplannable_transit_fails_the_scene_instead_of_hanging(env, monkeypatch):

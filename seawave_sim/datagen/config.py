@@ -6,6 +6,7 @@ import re
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
+from seawave_sim.control import ORIENTATION_REFERENCES
 from seawave_sim.scene import LEVELS, SKILLS, VARIANTS, SpecError
 from seawave_sim.ray_cluster import RAY_MISSING, ray_installed
 from seawave_sim.sim import CONTROL_HZ
@@ -14,7 +15,7 @@ BACKENDS = ("local", "ray")
 VCODECS = ("libsvtav1", "h264", "hevc", "libaom-av1")
 # settings that determine the episodes; a resumed run must use the same ones
 IDENTITY_KEYS = ("repo_id", "levels", "skills", "variant", "object_set", "image_size", "fps", "seed",
-                 "episode_length", "max_attempts", "vcodec", "wrist_camera")
+                 "episode_length", "max_attempts", "vcodec", "wrist_camera", "expert_orientation")
 
 
 class ConfigError(ValueError):
@@ -39,6 +40,8 @@ class GenerateConfig:
     max_attempts: int = 5  # fresh scenes tried per slot before it is skipped
     shard_size: int = 20  # episodes per committed shard: the unit of resume
     planner_time_budget: float = 1.0  # s of RRTConnect per transit segment
+    # measured | commanded: what the expert's rotation commands are measured from (PlannerConfig)
+    expert_orientation: str = "measured"
     vcodec: str = "libsvtav1"  # LeRobot's default; all listed codecs are in PyAV's wheels
     streaming_encoding: bool = True  # LeRobot encodes frames as they are added (no PNG round trip)
     backend: str = "local"  # local | ray (pip install .[distributed])
@@ -90,6 +93,8 @@ class GenerateConfig:
         need(1 <= self.max_attempts <= 100, f"--max_attempts must be in 1..100, got {self.max_attempts}")
         need(1 <= self.shard_size <= 10_000, f"--shard_size must be in 1..10000, got {self.shard_size}")
         need(0 < self.planner_time_budget <= 60, f"--planner_time_budget must be in (0, 60] s, got {self.planner_time_budget}")
+        need(self.expert_orientation in ORIENTATION_REFERENCES,
+             f"--expert_orientation must be one of {list(ORIENTATION_REFERENCES)}, got {self.expert_orientation!r}")
         need(self.vcodec in VCODECS, f"--vcodec must be one of {list(VCODECS)}, got {self.vcodec!r}")
         need(self.backend in BACKENDS, f"--backend must be one of {list(BACKENDS)}, got {self.backend!r}")
         root = self.root_path

@@ -45,7 +45,7 @@ class Progress:
         self.bar.close()
 
 
-LEGACY_IDENTITY = {"wrist_camera": False}
+LEGACY_IDENTITY = {"wrist_camera": False, "expert_orientation": "measured"}
 
 
 def _state(root: Path, work: Path, identity: dict):

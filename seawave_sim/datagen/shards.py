@@ -85,7 +85,7 @@ def generate_shard(cfg_dict: dict, slots: list[int], work_dir: str, events=None)
                                rgb_encoder=RGBEncoderConfig(vcodec=cfg.vcodec),
                                streaming_encoding=cfg.streaming_encoding,
                                encoder_threads=1 if cfg.num_workers > 1 else None)
-    planner = PlannerConfig(time_budget=cfg.planner_time_budget)
+    planner = PlannerConfig(time_budget=cfg.planner_time_budget, orientation_reference=cfg.expert_orientation)
     counts = empty_counts()
     combos = valid_combos(tuple(cfg.levels), tuple(cfg.skills), cfg.variant, cfg.object_set)
     records, skipped = [], []

@@ -20,7 +20,7 @@ import mujoco
 import numpy as np
 
 from seawave_sim import robot
-from seawave_sim.control import MAX_DPOS, MAX_DROT, matrix_to_euler
+from seawave_sim.control import MAX_DPOS, MAX_DROT, ORIENTATION_REFERENCES, matrix_to_euler
 from seawave_sim.planning.collision import SceneCollisionChecker
 from seawave_sim.planning.ik import IKSolver
 from seawave_sim.planning.rrt import densify, plan_joint_path
@@ -48,6 +48,16 @@ class PlannerConfig:
     # sweeps the wrist through; the collision clearance covers the small change of posture.
     level_gripper: bool = True
     check_ik: bool = True  # solve IK for every waypoint (required for transit goals only)
+    # What the rotation command is measured from: "measured" (the TCP's orientation now: the
+    # commands then carry the arm's tracking corrections, 2-5 mrad of roll and pitch that no image
+    # shows) or "commanded" (the controller's target orientation, which the actions integrate:
+    # a held orientation then commands exactly zero).
+    orientation_reference: str = "measured"
+
+    def __post_init__(self):
+        if self.orientation_reference not in ORIENTATION_REFERENCES:
+            raise ValueError(f"orientation_reference must be one of {list(ORIENTATION_REFERENCES)}, "
+                             f"got {self.orientation_reference!r}")
 
 
 class PlannedExpert:
@@ -117,7 +127,12 @@ class PlannedExpert:
             raise PlanningFailed("no_path", f"RRTConnect found no path within {self.cfg.time_budget} s")
         self.stats["segments_planned"] += 1
         poses = [self.ik.fk(q) for q in densify(joint_path)]
-        if self.cfg.level_gripper:
+        if self.cfg.orientation_reference == "commanded":
+            # FK of the measured start (and of the IK goal) carries the tracking error: slerp from
+            # the commanded orientation to the waypoint's own instead
+            poses[0], poses[-1] = (poses[0][0], self.sim.controller.target_R), (poses[-1][0], self.wp.rotation)
+            poses = _level_orientation(poses)
+        elif self.cfg.level_gripper:
             poses = _level_orientation(poses)
         self.path = self._time_parameterise(poses)
 
@@ -146,13 +161,14 @@ class PlannedExpert:
         if self.wp is None:
             return hold_action(c)
         wp = self.wp
+        R_from = c.target_R if self.cfg.orientation_reference == "commanded" else None
         if self.path:  # follow the planned path at full rate, then settle on the waypoint below
             p_goal, R_goal = self.path.pop(0)
-            action = step_toward(pos, R, p_goal, R_goal, 1.0, wp.grip)
+            action = step_toward(pos, R, p_goal, R_goal, 1.0, wp.grip, R_from)
             if self.path:
                 return action
         else:
-            action = step_toward(pos, R, wp.pos, wp.rotation, wp.speed, wp.grip)
+            action = step_toward(pos, R, wp.pos, wp.rotation, wp.speed, wp.grip, R_from)
         self.count += 1
         reached = waypoint_reached(wp, pos, R)
         if reached:

@@ -135,13 +135,17 @@ def hold_action(controller) -> np.ndarray:
     return np.array([0, 0, 0, 0, 0, 0, controller.opening() / MAX_OPENING], dtype=np.float32)
 
 
-def step_toward(pos, R, p_goal, R_goal, speed: float, grip: float) -> np.ndarray:
-    """One 7-d action moving the TCP toward (p_goal, R_goal) at `speed` x the action limits."""
+def step_toward(pos, R, p_goal, R_goal, speed: float, grip: float, R_from=None) -> np.ndarray:
+    """One 7-d action moving the TCP toward (p_goal, R_goal) at `speed` x the action limits.
+    The rotation is the step from `R_from` when given (the controller's commanded orientation:
+    then a held orientation commands exactly zero, instead of correcting the arm's tracking
+    error every step), else from the measured R."""
     err = p_goal - pos
     step = MAX_DPOS * speed
     n = np.linalg.norm(err)
     dpos = err if n <= step else err * (step / n)
-    drot = np.clip(matrix_to_euler(R_goal @ R.T), -MAX_DROT * speed, MAX_DROT * speed)
+    R_from = R if R_from is None else R_from
+    drot = np.clip(matrix_to_euler(R_goal @ R_from.T), -MAX_DROT * speed, MAX_DROT * speed)
     return np.concatenate([dpos, drot, [grip]]).astype(np.float32)
 
 
