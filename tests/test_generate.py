@@ -247,3 +247,20 @@ def test_lerobot_dataset_viz_saves_a_recording(dataset, tmp_path):
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=600, cwd=REPO, check=False)
     assert p.returncode == 0, p.stderr[-3000:]
     assert list(tmp_path.glob("*.rrd"))
+
+
+def test_a_run_saved_before_a_setting_existed_resumes_with_its_default_and_refuses_another(tmp_path):
+    import json
+
+    from seawave_sim.datagen.generate import CONFIG_FILE, _state
+
+    root = tmp_path / "ds"
+    work = work_dir_for(root)
+    work.mkdir(parents=True)
+    old = small(root).identity()
+    for key in ("wrist_camera", "expert_orientation"):  # keys added after datasets were made
+        del old[key]
+    (work / CONFIG_FILE).write_text(json.dumps(old))
+    assert _state(root, work, small(root).identity()) == (set(), 0)  # resumes: no error, nothing done yet
+    with pytest.raises(ConfigError, match=r"'expert_orientation': \('measured', 'commanded'\)"):
+        _state(root, work, small(root, expert_orientation="commanded").identity())
