@@ -79,12 +79,15 @@ def test_rrt_connect_goes_around_an_obstacle_and_gives_up_in_time():
     assert time.perf_counter() - t < 3.0
 
 
-def _rollout(env, expert, steps=100):
+def _rollout(env, expert, steps=100, tilts=None):
+    """Actions and the last info; `tilts` collects the measured TCP's largest |roll|, |pitch| per step."""
     actions, info = [], {}
     for _ in range(steps):
         a = expert.act()
         actions.append(a)
         _, _, term, trunc, info = env.step(a)
+        if tilts is not None:
+            tilts.append(np.abs(env.sim.controller.state()[3:5]).max())
         if term or trunc:
             break
     return np.array(actions), info
@@ -112,16 +115,9 @@ def test_commanded_orientation_reference_holds_roll_and_pitch_without_tracking_c
         plan = env.skill.expert_plan(env.sim, env.target_index, env.reference_index)
         ex = PlannedExpert(env.sim, plan, env.target_index, PlannerConfig(orientation_reference=ref))
         tilt = []
-        actions = []
-        for _ in range(100):
-            a = ex.act()
-            actions.append(a)
-            _, _, term, trunc, info = env.step(a)
-            tilt.append(np.abs(env.sim.controller.state()[3:5]).max())
-            if term or trunc:
-                break
+        actions, info = _rollout(env, ex, tilts=tilt)
         env.close()
-        runs[ref] = (np.array(actions), info["is_success"], max(tilt))
+        runs[ref] = (actions, info["is_success"], max(tilt))
     measured, commanded = runs["measured"], runs["commanded"]
     assert measured[1] and commanded[1]
     assert np.abs(measured[0][:, 3:5]).max() > 1e-3  # the tracking corrections this option removes

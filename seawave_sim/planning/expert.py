@@ -127,12 +127,12 @@ class PlannedExpert:
             raise PlanningFailed("no_path", f"RRTConnect found no path within {self.cfg.time_budget} s")
         self.stats["segments_planned"] += 1
         poses = [self.ik.fk(q) for q in densify(joint_path)]
-        if self.cfg.orientation_reference == "commanded":
+        commanded = self.cfg.orientation_reference == "commanded"
+        if commanded:
             # FK of the measured start (and of the IK goal) carries the tracking error: slerp from
             # the commanded orientation to the waypoint's own instead
             poses[0], poses[-1] = (poses[0][0], self.sim.controller.target_R), (poses[-1][0], self.wp.rotation)
-            poses = _level_orientation(poses)
-        elif self.cfg.level_gripper:
+        if commanded or self.cfg.level_gripper:
             poses = _level_orientation(poses)
         self.path = self._time_parameterise(poses)
 
