@@ -361,10 +361,15 @@ class SurferConfig(PreTrainedConfig):
                                if ft.type is not FeatureType.VISUAL or k[len(prefix):] in self.cameras}
 
     @property
-    def observation_delta_indices(self) -> list[int]:
+    def observation_delta_indices(self) -> list[int] | None:
         # Frames t-k+1..t feed the model; t+1 is the scene-prediction target (padded past the end).
         offsets = list(range(1 - self.n_obs_steps, 1))
-        return offsets + [1] if self.use_scene_prediction else offsets
+        if self.use_scene_prediction:
+            return offsets + [1]
+        # One frame and no target frame: the dataset's own row, as ACT asks. A [0] window reads the
+        # same values through one more parquet query per observation key and camera (BENCHMARKS.md,
+        # "Training loop").
+        return None if self.n_obs_steps == 1 else offsets
 
     @property
     def action_delta_indices(self) -> list[int]:

@@ -317,7 +317,10 @@ class SurferModel(nn.Module):
             text = torch.where(drop, self.null_text.expand_as(text), text)
         frames = self.tokenize_frames([im[:, :k].flatten(0, 1) for im in images],
                                       text.repeat_interleave(k, 0)).unflatten(0, (b, k))
-        states = batch[OBS_STATE][:, :k]
+        states = batch[OBS_STATE]
+        if states.ndim == 2:  # one frame read as the dataset's row (no observation window): (B, 1, D)
+            states = states.unsqueeze(1)
+        states = states[:, :k]
         if self.training and self.config.state_noise_std > 0:
             states = states + torch.randn_like(states) * self.config.state_noise_std
         return frames, states, text

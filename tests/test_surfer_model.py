@@ -273,12 +273,43 @@ def test_action_loss_weights_make_the_loss_their_weighted_mean_over_the_dimensio
 
 
 def test_predict_action_chunk_reads_a_training_batch_whose_images_lack_the_time_axis():
-    # k = 1 without scene prediction: LeRobot's dataset drops the images' time axis and keeps the state's.
+    # k = 1 without scene prediction: the dataset's row, without a time axis on images or state.
     policy, cfg, meta = _policy(n_obs_steps=1, use_scene_prediction=False, chunk_size=3, n_action_steps=3)
     batch, _, _ = tiny_batch(cfg, meta, batch_size=2)
-    assert batch[IMG].ndim == 4 and batch[STATE].ndim == 3
-    with_axis = dict(batch, **{IMG: batch[IMG].unsqueeze(1)})
+    assert batch[IMG].ndim == 4 and batch[STATE].ndim == 2
+    with_axis = dict(batch, **{IMG: batch[IMG].unsqueeze(1), STATE: batch[STATE].unsqueeze(1)})
     assert torch.allclose(policy.predict_action_chunk(batch), policy.predict_action_chunk(with_axis))
+
+
+def test_one_frame_without_scene_prediction_trains_on_the_row_exactly_as_on_a_one_frame_window():
+    # The row read (no observation deltas, as ACT asks) skips a parquet query per observation key and
+    # camera per sample; the losses must be those of the [0] window that every earlier run read.
+    from lerobot.datasets.factory import resolve_delta_timestamps
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+    from surfer_fixtures import TINY_REPO, tiny_dataset_root
+
+    from lerobot_surfer.processor_surfer import make_surfer_pre_post_processors
+
+    policy, cfg, meta = _policy(n_obs_steps=1, use_scene_prediction=False, chunk_size=4, n_action_steps=2,
+                                random_shift_pad=0)
+    assert cfg.observation_delta_indices is None
+    assert _policy(n_obs_steps=1)[1].observation_delta_indices == [0, 1]  # scene prediction needs t+1
+    row = resolve_delta_timestamps(cfg, meta)
+    assert set(row) == {"action"}
+    window = dict(row, **{k: [0.0] for k in meta.features if k.startswith("observation.")})
+    pre, _ = make_surfer_pre_post_processors(cfg, dataset_stats=meta.stats)
+    batches = []
+    for deltas in (row, window):
+        ds = LeRobotDataset(TINY_REPO, root=tiny_dataset_root(), video_backend="pyav", delta_timestamps=deltas)
+        batches.append(pre(torch.utils.data.default_collate([ds[i] for i in (0, 3, 7, 11)])))
+    on_row, on_window = batches
+    assert on_row[STATE].shape == (4, 7) and on_window[STATE].shape == (4, 1, 7)
+    assert torch.equal(on_row[STATE], on_window[STATE][:, 0]) and torch.equal(on_row[IMG], on_window[IMG])
+    policy.train()
+    (loss_row, info_row), (loss_window, _) = policy.forward(on_row), policy.forward(on_window)
+    assert torch.isfinite(loss_row) and loss_row.item() > 0
+    assert torch.equal(loss_row, loss_window), (loss_row.item(), loss_window.item())
+    assert set(info_row) >= {"loss_act"} and "loss_scene" not in info_row
 
 
 def _tokens_for(policy, image, texts):

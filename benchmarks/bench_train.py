@@ -1,0 +1,140 @@
+"""Whole-loop `lerobot-train` speed by thread count, data-loader workers and OpenMP wait policy.
+
+    MUJOCO_GL=egl .venv/bin/python benchmarks/bench_train.py --root data/l1 --steps 300 \
+        --configs t1w2,t2w2,t2w2p,t2w1p
+
+`benchmarks/bench_policy.py` times an update on a batch already in memory; this times what a
+user waits for: `lerobot-train` itself (data loading, video decoding, forward, backward, AdamW),
+with the series-G recipe's flags (hand camera, no scene prediction) unless `--extra` says
+otherwise. A configuration `tNwM[p]` runs torch with N intra-op threads (OMP_NUM_THREADS=N),
+M data-loader workers, and with `p` `OMP_WAIT_POLICY=PASSIVE`, so that libgomp's idle threads
+sleep instead of spin-waiting (the thrash that made one thread our default on 2 cores).
+
+`--sample_cost=N` first times N random `LeRobotDataset[i]` reads in this process, with the delta
+timestamps the recipe's policy asks for (what every data-loader worker does per sample: the
+parquet rows of the action chunk and the video frames of every camera of the dataset), and the
+update alone is `updt_s` in the table. Their ratio says whether a second torch thread can help.
+
+Reported per configuration: seconds per update between the first and the last logged step (the
+start-up and the first `--log_freq` steps, where the workers fill their queues, are left out), the
+projected wall time of 10 000 updates, and the machine's load average before the run, because
+these machines are shared. Nothing is saved: `--save_checkpoint=false`, a temporary output folder.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime as dt
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+CONFIG = re.compile(r"^t(\d+)w(\d+)(p?)$")
+STEP_LINE = re.compile(r"INFO (\d{4}-\d\d-\d\d \d\d:\d\d:\d\d) .*?step:(\S+) .*?updt_s:([\d.]+) data_s:([\d.]+)")
+G_RECIPE = ["--policy.use_scene_prediction=false", '--policy.cameras=["wrist"]']
+
+
+def parse_config(text: str) -> tuple[int, int, bool]:
+    m = CONFIG.match(text)
+    if not m or int(m.group(1)) < 1:
+        raise SystemExit(f"bad configuration {text!r}: expected tNwM or tNwMp (N >= 1 torch threads, M data-loader "
+                         "workers, p = OMP_WAIT_POLICY=PASSIVE), e.g. t1w2,t2w1p")
+    return int(m.group(1)), int(m.group(2)), bool(m.group(3))
+
+
+def steps_of(token: str) -> int:
+    """LeRobot logs 'step:2K' for 2000-2999; the bench logs at multiples of log_freq < 1000 too."""
+    return int(float(token[:-1]) * 1000) if token.endswith("K") else int(token)
+
+
+def one_run(root: str, steps: int, log_freq: int, threads: int, workers: int, passive: bool,
+            extra: list[str]) -> dict:
+    lerobot_train = shutil.which("lerobot-train", path=str(Path(sys.executable).parent)) or "lerobot-train"
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads), SEAWAVE_TORCH_THREADS=str(threads), MKL_NUM_THREADS=str(threads),
+               HF_HUB_OFFLINE="1", TOKENIZERS_PARALLELISM="false")
+    env.pop("OMP_WAIT_POLICY", None)
+    if passive:
+        env["OMP_WAIT_POLICY"] = "PASSIVE"
+    load = os.getloadavg()[0]
+    with tempfile.TemporaryDirectory() as tmp:
+        cmd = [lerobot_train, "--config_path=configs/surfer_cpu.json", f"--dataset.repo_id=local/{Path(root).name}",
+               f"--dataset.root={root}", f"--output_dir={tmp}/run", "--job_name=bench_train", f"--steps={steps}",
+               f"--log_freq={log_freq}", "--save_checkpoint=false", "--policy.push_to_hub=false",
+               f"--num_workers={workers}", *G_RECIPE, *extra]
+        proc = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise SystemExit(f"lerobot-train failed ({proc.returncode}):\n{proc.stderr[-3000:]}")
+    rows = [(dt.datetime.fromisoformat(t), steps_of(s), float(u), float(d)) for t, s, u, d in STEP_LINE.findall(proc.stderr + proc.stdout)]
+    if len(rows) < 2:
+        raise SystemExit(f"fewer than two logged steps: raise --steps above 2 x --log_freq ({log_freq})")
+    (t0, s0, *_), (t1, s1, *_) = rows[0], rows[-1]
+    per_update = (t1 - t0).total_seconds() / (s1 - s0)
+    return {"threads": threads, "workers": workers, "passive": passive, "load_before": round(load, 2),
+            "s_per_update": round(per_update, 3), "min_per_10k": round(per_update * 10_000 / 60, 1),
+            "updt_s_last": rows[-1][2], "data_s_last": rows[-1][3], "steps_timed": s1 - s0}
+
+
+def sample_cost(root: str, n: int) -> dict:
+    """Mean ms per `LeRobotDataset.__getitem__` over n random frames (one thread)."""
+    import random
+    import time
+
+    import torch
+    from lerobot.datasets.factory import resolve_delta_timestamps
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset, LeRobotDatasetMetadata
+
+    from lerobot_surfer.configuration_surfer import SurferConfig
+
+    torch.set_num_threads(1)
+    preset = json.loads(Path("configs/surfer_cpu.json").read_text())["policy"]
+    cfg = SurferConfig(n_obs_steps=preset["n_obs_steps"], chunk_size=preset["chunk_size"],
+                       n_action_steps=preset["n_action_steps"], use_scene_prediction=False, cameras=["wrist"])
+    meta = LeRobotDatasetMetadata(f"local/{Path(root).name}", root=root)
+    ds = LeRobotDataset(f"local/{Path(root).name}", root=root, delta_timestamps=resolve_delta_timestamps(cfg, meta))
+    rng = random.Random(0)
+    frames = [rng.randrange(len(ds)) for _ in range(n + 1)]
+    ds[frames[0]]  # opens the files and decoders
+    t0 = time.perf_counter()
+    for i in frames[1:]:
+        ds[i]
+    ms = (time.perf_counter() - t0) / n * 1000
+    return {"ms_per_sample": round(ms, 1), "s_per_batch_of_32": round(ms * 32 / 1000, 3), "cameras": meta.video_keys}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--root", required=True, help="a LeRobotDataset folder (seawave-generate --root=...)")
+    ap.add_argument("--steps", type=int, default=300)
+    ap.add_argument("--log_freq", type=int, default=50)
+    ap.add_argument("--configs", default="t1w2,t2w2,t2w2p,t2w1p,t1w1")
+    ap.add_argument("--extra", default="", help="more lerobot-train flags, space-separated")
+    ap.add_argument("--json", default=None, help="append the rows here as JSON lines too")
+    ap.add_argument("--sample_cost", type=int, default=0, help="first time this many dataset reads in this process")
+    a = ap.parse_args()
+    configs = [parse_config(c) for c in a.configs.split(",") if c]  # every name checked before any run; "" = none
+    if not (Path(a.root) / "meta" / "info.json").exists():
+        raise SystemExit(f"--root={a.root} is not a LeRobotDataset folder (no meta/info.json)")
+    if a.sample_cost:
+        c = sample_cost(a.root, a.sample_cost)
+        print(f"one dataset read: {c['ms_per_sample']} ms ({c['s_per_batch_of_32']} s of CPU per batch of 32; "
+              f"decodes {', '.join(c['cameras'])})", flush=True)
+    if not configs:
+        return
+    print("| torch threads | workers | OMP_WAIT_POLICY | load before | s / update | min per 10 000 | updt_s | data_s |")
+    print("|---|---|---|---|---|---|---|---|")
+    for threads, workers, passive in configs:
+        r = one_run(a.root, a.steps, a.log_freq, threads, workers, passive, a.extra.split())
+        print(f"| {threads} | {workers} | {'PASSIVE' if passive else 'default'} | {r['load_before']} | {r['s_per_update']} "
+              f"| {r['min_per_10k']} | {r['updt_s_last']} | {r['data_s_last']} |", flush=True)
+        if a.json:
+            with open(a.json, "a") as f:
+                f.write(json.dumps(r) + "\n")
+
+
+if __name__ == "__main__":
+    main()
