@@ -154,7 +154,7 @@ def test_target_loss_is_trained_on_the_labels_and_reaches_the_image_encoder(labe
     moved[ENV_STATE_KEY][..., :3] += 0.2
     assert policy.forward(moved)[1]["loss_target"] > info["loss_target"] + 0.5
     absent = dict(batch, **{ENV_STATE_KEY: batch[ENV_STATE_KEY].clone()})
-    no_ref = absent[ENV_STATE_KEY][..., 7] == 0  # (B, 1): the one frame of history
+    no_ref = absent[ENV_STATE_KEY][..., 7] == 0  # (B,): one frame, read as the dataset's row
     assert no_ref.any()
     absent[ENV_STATE_KEY][no_ref, 3:6] = 5.0
     torch.testing.assert_close(policy.forward(absent)[1]["loss_target"], info["loss_target"])
@@ -170,15 +170,16 @@ def test_target_loss_is_trained_on_the_labels_and_reaches_the_image_encoder(labe
 def test_target_loss_min_distance_leaves_out_the_objects_at_the_hand(labelled):
     """With a minimum distance, a frame whose object lies nearer the hand counts as if it had none."""
     policy, batch = _policy_and_batch(labelled, target_loss_weight=1.0, target_loss_min_distance=0.1)
-    labels = batch[ENV_STATE_KEY][:, 0]
+    labels = batch[ENV_STATE_KEY]
+    assert labels.ndim == 2  # (B, 8): one frame without scene prediction is the dataset's row
     near = (labels[:, :3].norm(dim=-1) < 0.1) & (labels[:, 6] > 0)
     assert near.any() and (~near & (labels[:, 6] > 0)).any()  # the batch holds both kinds of frame
     policy.train()
     loss = policy.forward(batch)[1]["loss_target"]
     for value in (0.0, 0.05):  # any near offset, or none at all: the same loss
         other = dict(batch, **{ENV_STATE_KEY: batch[ENV_STATE_KEY].clone()})
-        other[ENV_STATE_KEY][near, 0, :3] = value
-        other[ENV_STATE_KEY][near, 0, 6] = 1.0 if value else 0.0
+        other[ENV_STATE_KEY][near, :3] = value
+        other[ENV_STATE_KEY][near, 6] = 1.0 if value else 0.0
         torch.testing.assert_close(policy.forward(other)[1]["loss_target"], loss)
     # without the minimum distance the near frames count
     policy.config.target_loss_min_distance = 0.0
