@@ -10,10 +10,11 @@ otherwise. A configuration `tNwM[p]` runs torch with N intra-op threads (OMP_NUM
 M data-loader workers, and with `p` `OMP_WAIT_POLICY=PASSIVE`, so that libgomp's idle threads
 sleep instead of spin-waiting (the thrash that made one thread our default on 2 cores).
 
-`--sample_cost=N` first times N random `LeRobotDataset[i]` reads in this process, with the delta
-timestamps the recipe's policy asks for (what every data-loader worker does per sample: the
-parquet rows of the action chunk and the video frames of every camera of the dataset), and the
-update alone is `updt_s` in the table. Their ratio says whether a second torch thread can help.
+`--sample_cost=N` first times N random `LeRobotDataset[i]` reads in this process (what every
+data-loader worker does per sample: the parquet rows of the action chunk and the video frames of
+every camera of the dataset), with the delta timestamps the recipe's policy asks for and with the
+one-frame observation window it asked for before, on `--root` or on each of `--sample_roots` (e.g.
+the dataset and a hand-camera-only copy of it); the update alone is `updt_s` in the table.
 
 Reported per configuration: seconds per update between the first and the last logged step (the
 start-up and the first `--log_freq` steps, where the workers fill their queues, are left out), the
@@ -79,9 +80,13 @@ def one_run(root: str, steps: int, log_freq: int, threads: int, workers: int, pa
             "updt_s_last": rows[-1][2], "data_s_last": rows[-1][3], "steps_timed": s1 - s0}
 
 
-def sample_cost(root: str, n: int) -> dict:
-    """Mean ms per `LeRobotDataset.__getitem__` over n random frames (one thread)."""
+def sample_costs(roots: list[str], n: int, repeats: int = 5) -> list[dict]:
+    """ms per `LeRobotDataset.__getitem__` (one thread, n random frames, median of `repeats` interleaved
+    passes) for each dataset, read as the recipe's policy asks (its own row plus the action chunk) and,
+    for comparison, through the one-frame observation window ([0]) that Surfer asked for before it
+    read the row."""
     import random
+    import statistics
     import time
 
     import torch
@@ -94,16 +99,26 @@ def sample_cost(root: str, n: int) -> dict:
     preset = json.loads(Path("configs/surfer_cpu.json").read_text())["policy"]
     cfg = SurferConfig(n_obs_steps=preset["n_obs_steps"], chunk_size=preset["chunk_size"],
                        n_action_steps=preset["n_action_steps"], use_scene_prediction=False, cameras=["wrist"])
-    meta = LeRobotDatasetMetadata(f"local/{Path(root).name}", root=root)
-    ds = LeRobotDataset(f"local/{Path(root).name}", root=root, delta_timestamps=resolve_delta_timestamps(cfg, meta))
+    reads = []
+    for root in roots:
+        meta = LeRobotDatasetMetadata(f"local/{Path(root).name}", root=root)
+        asked = resolve_delta_timestamps(cfg, meta)
+        window = dict(asked, **{k: [0.0] for k in meta.features if k.startswith("observation.")})
+        for how, deltas in (("row", asked), ("[0] window", window)):
+            ds = LeRobotDataset(f"local/{Path(root).name}", root=root, delta_timestamps=deltas)
+            reads.append({"root": root, "cameras": meta.video_keys, "read": how, "ds": ds, "ms": []})
     rng = random.Random(0)
-    frames = [rng.randrange(len(ds)) for _ in range(n + 1)]
-    ds[frames[0]]  # opens the files and decoders
-    t0 = time.perf_counter()
-    for i in frames[1:]:
-        ds[i]
-    ms = (time.perf_counter() - t0) / n * 1000
-    return {"ms_per_sample": round(ms, 1), "s_per_batch_of_32": round(ms * 32 / 1000, 3), "cameras": meta.video_keys}
+    frames = [rng.randrange(min(len(r["ds"]) for r in reads)) for _ in range(n)]
+    for r in reads:
+        r["ds"][frames[0]]  # opens the files and decoders
+    for _ in range(repeats):
+        for r in reads:
+            t0 = time.perf_counter()
+            for i in frames:
+                r["ds"][i]
+            r["ms"].append((time.perf_counter() - t0) / n * 1000)
+    return [{"root": r["root"], "cameras": r["cameras"], "read": r["read"],
+             "ms_per_sample": round(statistics.median(r["ms"]), 1)} for r in reads]
 
 
 def main() -> None:
@@ -115,14 +130,17 @@ def main() -> None:
     ap.add_argument("--extra", default="", help="more lerobot-train flags, space-separated")
     ap.add_argument("--json", default=None, help="append the rows here as JSON lines too")
     ap.add_argument("--sample_cost", type=int, default=0, help="first time this many dataset reads in this process")
+    ap.add_argument("--sample_roots", default="", help="comma-separated datasets for --sample_cost (default: --root)")
     a = ap.parse_args()
     configs = [parse_config(c) for c in a.configs.split(",") if c]  # every name checked before any run; "" = none
     if not (Path(a.root) / "meta" / "info.json").exists():
         raise SystemExit(f"--root={a.root} is not a LeRobotDataset folder (no meta/info.json)")
     if a.sample_cost:
-        c = sample_cost(a.root, a.sample_cost)
-        print(f"one dataset read: {c['ms_per_sample']} ms ({c['s_per_batch_of_32']} s of CPU per batch of 32; "
-              f"decodes {', '.join(c['cameras'])})", flush=True)
+        rows = sample_costs(a.sample_roots.split(",") if a.sample_roots else [a.root], a.sample_cost)
+        print("| dataset | cameras decoded | read | ms per sample | vs the first row |\n|---|---|---|---|---|")
+        for r in rows:
+            print(f"| {Path(r['root']).name} | {', '.join(r['cameras'])} | {r['read']} | {r['ms_per_sample']} "
+                  f"| {r['ms_per_sample'] / rows[0]['ms_per_sample']:.2f} |", flush=True)
     if not configs:
         return
     print("| torch threads | workers | OMP_WAIT_POLICY | load before | s / update | min per 10 000 | updt_s | data_s |")
