@@ -48,11 +48,6 @@ def parse_config(text: str) -> tuple[int, int, bool]:
     return int(m.group(1)), int(m.group(2)), bool(m.group(3))
 
 
-def steps_of(token: str) -> int:
-    """LeRobot logs 'step:2K' for 2000-2999; the bench logs at multiples of log_freq < 1000 too."""
-    return int(float(token[:-1]) * 1000) if token.endswith("K") else int(token)
-
-
 def one_run(root: str, steps: int, log_freq: int, threads: int, workers: int, passive: bool,
             extra: list[str]) -> dict:
     lerobot_train = shutil.which("lerobot-train", path=str(Path(sys.executable).parent)) or "lerobot-train"
@@ -70,9 +65,12 @@ def one_run(root: str, steps: int, log_freq: int, threads: int, workers: int, pa
         proc = subprocess.run(cmd, env=env, capture_output=True, text=True)
     if proc.returncode != 0:
         raise SystemExit(f"lerobot-train failed ({proc.returncode}):\n{proc.stderr[-3000:]}")
-    rows = [(dt.datetime.fromisoformat(t), steps_of(s), float(u), float(d)) for t, s, u, d in STEP_LINE.findall(proc.stderr + proc.stdout)]
+    # LeRobot logs 'step:2K' for every step from 2000 to 2999: only exact step numbers (< 1000) time anything
+    rows = [(dt.datetime.fromisoformat(t), int(s), float(u), float(d))
+            for t, s, u, d in STEP_LINE.findall(proc.stderr + proc.stdout) if s.isdigit()]
     if len(rows) < 2:
-        raise SystemExit(f"fewer than two logged steps: raise --steps above 2 x --log_freq ({log_freq})")
+        raise SystemExit(f"fewer than two exactly logged steps: --steps must exceed 2 x --log_freq ({log_freq}), "
+                         "and only steps below 1000 are logged exactly")
     (t0, s0, *_), (t1, s1, *_) = rows[0], rows[-1]
     per_update = (t1 - t0).total_seconds() / (s1 - s0)
     return {"threads": threads, "workers": workers, "passive": passive, "load_before": round(load, 2),

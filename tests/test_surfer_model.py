@@ -293,7 +293,7 @@ def test_one_frame_without_scene_prediction_trains_on_the_row_exactly_as_on_a_on
     policy, cfg, meta = _policy(n_obs_steps=1, use_scene_prediction=False, chunk_size=4, n_action_steps=2,
                                 random_shift_pad=0)
     assert cfg.observation_delta_indices is None
-    assert _policy(n_obs_steps=1)[1].observation_delta_indices == [0, 1]  # scene prediction needs t+1
+    assert tiny_config(n_obs_steps=1)[0].observation_delta_indices == [0, 1]  # scene prediction needs t+1
     row = resolve_delta_timestamps(cfg, meta)
     assert set(row) == {"action"}
     window = dict(row, **{k: [0.0] for k in meta.features if k.startswith("observation.")})
