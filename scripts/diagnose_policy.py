@@ -286,26 +286,34 @@ def stages(ckpt: str, skill: str, n: int, size: int, protocol_seed: int | None =
     env_cfg = SeaWaveEnvConfig(task="level_1", image_size=size, wrist_camera=wrist)
     for name in ("expert", ckpt):
         lp = pol.load_policy(name, env_cfg, None)
-        kind = None if lp.kind == "checkpoint" else lp.kind
-        counts = dict(grasped=0, lifted_5cm=0, set_down=0, released=0, success=0)
         print(f"{lp.label} {skill}: per episode, first step grasped / max lift cm / set down on the table after "
               "the lift / released at the end / final gap cm (move_near) / moved cm / tilt deg / success")
-        for spec in specs:
-            tr, rec = _traced_rollout(StageTrace, lp, kind, spec, size, wrist)
-            grasped, lift, held, on_table, gaps, moved, tilt, ref_grasped, ref_moved = tr.T
-            g = int(np.argmax(grasped > 0)) if grasped.any() else None
-            top = int(lift.argmax())
-            set_down = bool(lift.max() >= 0.05 and on_table[top:].any())
-            released = not held[-1]
-            for k, v in (("grasped", g is not None), ("lifted_5cm", lift.max() >= 0.05), ("set_down", set_down),
-                         ("released", released and g is not None), ("success", bool(rec["success"]))):
-                counts[k] += int(v)
+        counts = stage_counts(lp, specs, size, wrist, verbose=True)
+        print(f"  {lp.label}: " + ", ".join(f"{k} {v}/{len(specs)}" for k, v in counts.items()))
+
+
+def stage_counts(lp, specs, size: int, wrist: bool, verbose: bool = False) -> dict[str, int]:
+    """How many of `specs` (grasping-skill episodes) `lp` takes through each stage, judged on the
+    physics state StageTrace records every control step."""
+    kind = None if lp.kind == "checkpoint" else lp.kind
+    counts = dict(grasped=0, lifted_5cm=0, set_down=0, released=0, success=0)
+    for spec in specs:
+        tr, rec = _traced_rollout(StageTrace, lp, kind, spec, size, wrist)
+        grasped, lift, held, on_table, gaps, moved, tilt, ref_grasped, ref_moved = tr.T
+        g = int(np.argmax(grasped > 0)) if grasped.any() else None
+        top = int(lift.argmax())
+        set_down = bool(lift.max() >= 0.05 and on_table[top:].any())
+        released = not held[-1]
+        for k, v in (("grasped", g is not None), ("lifted_5cm", lift.max() >= 0.05), ("set_down", set_down),
+                     ("released", released and g is not None), ("success", bool(rec["success"]))):
+            counts[k] += int(v)
+        if verbose:
             print(f"   {spec.target:14s} {g if g is not None else '-':>3} {100 * lift.max():5.1f} {set_down!s:5} "
                   f"{released!s:5} {100 * gaps[-1]:6.1f} {100 * moved[-1]:5.1f} {tilt[-1]:5.1f} {rec['success']} "
                   f"({len(tr) - 1} steps)" + ("" if spec.reference is None else
                   f"; reference {spec.reference}: grasped {bool(np.nan_to_num(ref_grasped).any())}, "
                   f"moved {100 * ref_moved[-1]:.1f} cm"))
-        print(f"  {lp.label}: " + ", ".join(f"{k} {v}/{len(specs)}" for k, v in counts.items()))
+    return counts
 
 
 def training_dataset(policy, root: str, episodes: list[int]) -> LeRobotDataset:

@@ -57,10 +57,18 @@ def chunk_errors(ckpt: str, root: str, episodes: list[int], every: int) -> torch
         batch = training_batch(ds, keep[start:start + 32], pre)
         with torch.inference_mode():
             pred = policy.predict_action_chunk(batch)
-        true, real = batch[ACTION], ~batch["action_is_pad"]
-        sq = (pred - true[:, : pred.shape[1]]) ** 2 * real[:, : pred.shape[1], None]
-        out.append(sq.sum(1) / real[:, : pred.shape[1]].sum(1, keepdim=True).clamp(min=1))
+        out.append(chunk_mse(pred, batch[ACTION], batch["action_is_pad"]))
     return torch.cat(out)
+
+
+def chunk_mse(pred: torch.Tensor, true: torch.Tensor, is_pad: torch.Tensor) -> torch.Tensor:
+    """(B, D): each frame's squared error per action dimension, averaged over the chunk steps that are
+    real (LeRobot pads a chunk past the episode's end by repeating its last action: those steps say
+    nothing about the fit). `pred` may be shorter than the labels (a checkpoint's chunk_size)."""
+    n = pred.shape[1]
+    real = ~is_pad[:, :n]
+    sq = (pred - true[:, :n]) ** 2 * real[..., None]
+    return sq.sum(1) / real.sum(1, keepdim=True).clamp(min=1)
 
 
 def gradient_shares(ckpt: str, root: str, episodes: list[int], n_batches: int) -> torch.Tensor:

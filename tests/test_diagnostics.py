@@ -1,0 +1,52 @@
+"""The lab notebook's offline and closed-loop diagnostics (scripts/loss_by_skill.py and
+scripts/diagnose_policy.py): the numbers docs/EXPERIMENTS.md quotes from them must mean what it says."""
+
+import json
+import sys
+from pathlib import Path
+
+import torch
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
+
+import diagnose_policy  # noqa: E402
+import loss_by_skill  # noqa: E402
+
+from seawave_sim.benchmark import policies as pol  # noqa: E402
+from seawave_sim.benchmark.protocol import protocol_episodes  # noqa: E402
+from seawave_sim.lerobot_env import SeaWaveEnvConfig  # noqa: E402
+
+
+def test_skill_episodes_groups_a_datasets_episodes_by_skill_and_keeps_the_first_of_each(tmp_path):
+    rows = [("pick", 0), ("place", 1), ("pick", 2), ("pick", 3), ("open_door", 4), ("place", 5)]
+    (tmp_path / "meta").mkdir()
+    (tmp_path / "meta" / "seawave_episodes.jsonl").write_text(
+        "".join(json.dumps({"episode_index": e, "skill": s}) + "\n" for s, e in rows))
+    assert loss_by_skill.skill_episodes(str(tmp_path), per_skill=2) == {
+        "open_door": [4], "pick": [0, 2], "place": [1, 5]}
+
+
+def test_chunk_mse_averages_each_dimension_over_the_real_steps_of_a_chunk_only():
+    true = torch.zeros(2, 4, 7)
+    pred = true.clone()
+    pred[:, :, 2] = 1.0  # off by one unit in z at every step
+    pred[1, 2:, :] = 100.0  # frame 1: its last two steps are padding, any prediction there is ignored
+    is_pad = torch.tensor([[False] * 4, [False, False, True, True]])
+    err = loss_by_skill.chunk_mse(pred, true, is_pad)
+    expected = torch.zeros(2, 7)
+    expected[:, 2] = 1.0
+    torch.testing.assert_close(err, expected)
+    # a checkpoint with a shorter chunk than the labels is scored on its own steps
+    torch.testing.assert_close(loss_by_skill.chunk_mse(pred[:, :2], true, is_pad), expected)
+
+
+def test_stage_counts_follow_the_expert_through_a_place_episode_and_not_a_random_policy():
+    """The stages come from physics state every control step: the expert's place grasps, lifts the
+    object 5 cm, sets it down and lets go; random actions lift nothing and succeed at nothing."""
+    size = 32
+    spec = next(s for s in protocol_episodes("level_1", 95, image_size=size) if s.skill == "place")
+    env_cfg = SeaWaveEnvConfig(task="level_1", image_size=size)
+    expert = diagnose_policy.stage_counts(pol.load_policy("expert", env_cfg, None), [spec], size, False)
+    assert expert == dict(grasped=1, lifted_5cm=1, set_down=1, released=1, success=1)
+    rand = diagnose_policy.stage_counts(pol.load_policy("random", env_cfg, None), [spec], size, False)
+    assert rand["lifted_5cm"] == 0 and rand["set_down"] == 0 and rand["success"] == 0
