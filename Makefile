@@ -33,7 +33,7 @@ test: $(STAMP) $(DECODER)
 demo: $(STAMP) $(DECODER)
 	$(PY) -m seawave_sim.demo
 
-# The CPU-scale reproduction of the paper's tables (about 1.5-2 h on 2 cores; resumes when rerun):
+# The CPU-scale reproduction of the paper's tables (2.0 h on 2 cores on 2026-12-18; resumes when rerun):
 # docs/RESULTS.md and docs/results/. Options: `.venv/bin/python -m seawave_sim.reproduce.pipeline --help`.
 reproduce: $(STAMP) $(DECODER)
 	$(PY) -m seawave_sim.reproduce.pipeline --publish_dir=docs

@@ -107,18 +107,54 @@ def test_pipeline_plans_every_model_with_the_same_data_and_budget():
     for m in MODELS:
         cmd = jobs[f"train_{m}"].command
         steps = 120 if m == "act" else 400  # ACT: the same training time, fewer of its 4x dearer steps
-        assert f"--steps={steps}" in cmd and f"--save_freq={steps // 3}" in cmd
-        assert "--batch_size=16" in cmd and "--dataset.repo_id=local/seawave_reproduce" in cmd
+        assert f"--steps={steps}" in cmd and f"--save_freq={-(-steps // 3)}" in cmd  # 3 saves, the last at the end
+        assert "--batch_size=16" in cmd and "--dataset.repo_id=local/seawave_reproduce_wrist" in cmd
+        assert "--dataset.root=/tmp/x/dataset_wrist" in cmd and jobs[f"train_{m}"].needs == ("hand_only",)
         assert jobs[f"bench_{m}"].needs == (f"train_{m}",)
         assert jobs[f"train_{m}"].env["OMP_NUM_THREADS"] == "1"
     assert set(jobs["bench_merge"].needs) == {f"bench_{m}" for m in MODELS} | {"bench_builtins"}
     assert any("--policies=[expert,blind,random]" in a for a in jobs["bench_builtins"].command)
 
 
-def test_wrist_camera_flag_reaches_the_generator():
-    off = {j.name: j for j in build_jobs(ReproConfig(output_dir="/tmp/x", wrist_camera=False))}["generate"].command
-    on = {j.name: j for j in build_jobs(ReproConfig(output_dir="/tmp/x"))}["generate"].command  # the default
-    assert "--wrist_camera=false" in off and "--wrist_camera=true" in on
+def test_camera_and_expert_flags_reach_the_generator_and_the_training_data():
+    both = {j.name: j for j in build_jobs(ReproConfig(output_dir="/tmp/x", cameras="both", wrist_camera=False,
+                                                      expert_orientation="measured"))}
+    default = {j.name: j for j in build_jobs(ReproConfig(output_dir="/tmp/x"))}
+    assert "--wrist_camera=false" in both["generate"].command and "--wrist_camera=true" in default["generate"].command
+    assert "--expert_orientation=measured" in both["generate"].command
+    assert "--expert_orientation=commanded" in default["generate"].command  # series S's expert
+    # both cameras: no copy, the models read the generated dataset itself
+    assert "hand_only" not in both and both["train_surfer"].needs == ("generate",)
+    assert "--dataset.root=/tmp/x/dataset" in both["train_surfer"].command
+    assert default["hand_only"].needs == ("generate",)
+    assert default["hand_only"].command[-4:] == ["/tmp/x/dataset", "local/seawave_reproduce", "/tmp/x/dataset_wrist",
+                                                 "local/seawave_reproduce_wrist"]
+
+
+def test_hand_only_copy_drops_the_front_camera_and_keeps_frames_and_records(tmp_path):
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    from seawave_sim.datagen.config import GenerateConfig
+    from seawave_sim.datagen.generate import generate
+    from seawave_sim.reproduce import hand_only
+
+    src, dst = tmp_path / "ds", tmp_path / "ds_wrist"
+    generate(GenerateConfig(repo_id="local/two", root=str(src), num_episodes=2, skills=["push_front"],
+                            image_size=32, wrist_camera=True, progress=False).validate())
+    dst.mkdir()
+    (dst / "junk").write_text("an interrupted copy")  # removed, not refused
+    assert hand_only.main([str(src), "local/two", str(dst), "local/two_wrist"]) == 0
+    a, b = LeRobotDataset("local/two", root=src), LeRobotDataset("local/two_wrist", root=dst)
+    assert "observation.images.front" in a.meta.features and "observation.images.front" not in b.meta.features
+    assert b.meta.total_episodes == 2 and b.meta.total_frames == a.meta.total_frames
+    last = a.meta.total_frames - 1
+    for i in (0, last):  # the same frames, in the same order
+        assert a[i]["episode_index"] == b[i]["episode_index"] and a[i]["task"] == b[i]["task"]
+        assert (a[i]["observation.images.wrist"] - b[i]["observation.images.wrist"]).abs().max() < 1e-6
+        assert (a[i]["action"] == b[i]["action"]).all()
+    records = "meta/seawave_episodes.jsonl"
+    assert (dst / records).read_text() == (src / records).read_text() and not (dst / "junk").exists()
+    assert hand_only.main([str(tmp_path / "nope"), "x", str(dst), "y"]) == 2  # not a dataset: refused
 
 
 def test_bad_options_fail_before_any_work(tmp_path, capsys):
@@ -127,6 +163,29 @@ def test_bad_options_fail_before_any_work(tmp_path, capsys):
     with pytest.raises(SystemExit):  # argparse names the bad value
         main([f"--output_dir={tmp_path}", "--wrist_camera=maybe"])
     assert "expected true or false" in capsys.readouterr().err
+    assert main([f"--output_dir={tmp_path}", "--cameras=front"]) == 2
+    assert "not one of wrist, both" in capsys.readouterr().err
+    assert main([f"--output_dir={tmp_path}", "--expert_orientation=planned"]) == 2
+    assert "not one of commanded, measured" in capsys.readouterr().err
+    assert main([f"--output_dir={tmp_path}", "--wrist_camera=false"]) == 2  # the hand-only copy needs the camera
+    assert "--cameras=both" in capsys.readouterr().err and not (tmp_path / "state").exists()
+
+
+def test_a_rerun_with_other_settings_is_refused_before_any_work(tmp_path, capsys):
+    from dataclasses import asdict
+
+    from seawave_sim.reproduce.pipeline import settings_clash
+
+    cfg = ReproConfig(output_dir=str(tmp_path))
+    assert settings_clash(cfg) is None  # a new folder
+    (tmp_path / "reproduce_config.json").write_text(json.dumps(asdict(cfg)))
+    assert settings_clash(ReproConfig(output_dir=str(tmp_path), publish_dir="docs")) is None  # the same run
+    old = {k: v for k, v in asdict(cfg).items() if k != "cameras"}  # a run from before --cameras existed
+    (tmp_path / "reproduce_config.json").write_text(json.dumps({**old, "steps": 3000}))
+    assert main([f"--output_dir={tmp_path}"]) == 2
+    err = capsys.readouterr().err
+    assert "--steps: 3000 there, 4000 now" in err and "--cameras: '(not recorded)' there" in err
+    assert "--episodes" not in err and not (tmp_path / "state").exists()
 
 
 def test_training_runs_are_queued_longest_first_before_the_evaluations():
@@ -140,7 +199,7 @@ def test_training_runs_are_queued_longest_first_before_the_evaluations():
     assert "--n_episodes=32" in default and not any(a.startswith("--n_episodes") for a in full)
 
 
-@pytest.mark.parametrize("module", ["train_or_resume", "curves", "merge"])
+@pytest.mark.parametrize("module", ["train_or_resume", "curves", "merge", "hand_only"])
 def test_stage_helpers_answer_help(module, capsys):
     import importlib
 

@@ -1,14 +1,17 @@
 """The reproduction's stages as jobs: generate -> train 5 models -> evaluate 8 policies -> report.
 
     make reproduce                       # = python -m seawave_sim.reproduce.pipeline --publish_dir=docs
-    python -m seawave_sim.reproduce.pipeline --output_dir=outputs/reproduce --episodes=2000 --steps=8000 \
+    python -m seawave_sim.reproduce.pipeline --output_dir=outputs/reproduce --episodes=4000 --steps=8000 \
         --eval_episodes=0                # a longer run: more data and steps, the full protocol
 
-The defaults fit about 1.5-2 hours on a 2-core machine: 1000 demonstrations, 3000 steps per Surfer
-model and 900 for ACT (the same ~30 minutes of training: its ResNet-18 costs 4x per step here),
+The defaults took 2.0 hours on a 2-core machine: 2000 demonstrations of levels 1-4 from the
+commanded-orientation expert (series S), a hand-camera-only copy of them that every model trains on
+(the best-measured CPU recipe: series H and S, 0.80x the update time), 4000 steps per Surfer model
+and 1200 for ACT (27-36 minutes of training each, two at a time: its ResNet-18 costs 3x per step),
 the first 32 protocol episodes of every level and robustness scenario (the same episodes for every
 policy; `--eval_episodes=0` runs the paper's full 95 per level and 120 per scenario, about 740 per
-policy, which alone takes about 2.5 hours for the eight policies here).
+policy, which alone takes about 2.5 hours for the eight policies here). `--cameras=both` trains
+on both cameras instead (the 2026-12-12 run's setting).
 
 Everything runs on this machine's CPU, two jobs at a time (one core each: a training run is one
 torch thread plus a data-loader worker; an evaluation is one process stepping its envs in turn), so
@@ -45,12 +48,14 @@ MODELS: dict[str, list[str]] = {
     "surfer_text_sp": SURFER + ["--policy.scene_condition=instruction"],
     "act": ["--config_path=configs/act_cpu.json"],
 }
-# Seconds per update at batch 32 with both cameras, one thread, beside another job (docs/EXPERIMENTS.md
-# series F and R): the up-front estimate, and longest first in the queue. ACT's ResNet-18 on two 96 px
-# cameras costs 4x Surfer's small CNN (0.81 s with the front camera alone).
-SECONDS_PER_UPDATE = {"surfer": 0.49, "surfer_no_sp": 0.39, "surfer_concat": 0.49, "surfer_text_sp": 0.52,
-                      "act": 2.0}
-EVAL_EPISODES_PER_MIN = 40  # one process stepping two envs beside another job, mostly 100-step failures
+# Seconds per update at batch 32 on the hand-only copy, one thread, beside another job (measured in
+# the 2026-12-18 run, docs/EXPERIMENTS.md series T): the up-front estimate, and longest first in the
+# queue. ACT's ResNet-18 costs 3x Surfer's small CNN; scene prediction 1.3x (the t+1 frame's pass).
+SECONDS_PER_UPDATE = {"surfer": 0.52, "surfer_no_sp": 0.40, "surfer_concat": 0.51, "surfer_text_sp": 0.54,
+                      "act": 1.57}
+CAMERAS = ("wrist", "both")
+EXPERT_ORIENTATIONS = ("commanded", "measured")  # seawave-generate --expert_orientation
+EVAL_EPISODES_PER_MIN = 32  # one process stepping two envs beside another job (ACT 28), mostly 100-step failures
 CURVE_MODELS = ("surfer", "act")  # success vs step from their intermediate checkpoints
 BUILTINS = ("expert", "blind", "random")
 
@@ -59,11 +64,13 @@ BUILTINS = ("expert", "blind", "random")
 class ReproConfig:
     output_dir: str = "outputs/reproduce"
     publish_dir: str | None = None  # where RESULTS.md and its figures go (make reproduce: docs)
-    episodes: int = 1000  # demonstrations, levels 1-4
+    episodes: int = 2000  # demonstrations, levels 1-4
     image_size: int = 96
-    wrist_camera: bool = True  # also record (and let the policies see) the hand camera: the CPU recipe needs it
-    steps: int = 3000
-    act_steps: int = 900  # ACT's budget in the same training time (about 30 min; 3000 steps would take 100)
+    wrist_camera: bool = True  # also record the hand camera: the CPU recipe needs it
+    cameras: str = "wrist"  # what the models train on: "wrist" (a hand-only copy) or "both"
+    expert_orientation: str = "commanded"  # the expert's rotation commands carry no tracking corrections
+    steps: int = 4000
+    act_steps: int = 1200  # ACT's budget in about the same training time (4000 steps would take 3x)
     batch_size: int = 32
     checkpoints: int = 3  # saved per run; the learning curve evaluates each
     curve_episodes: int = 8  # per level, for the success-vs-step curve
@@ -75,6 +82,13 @@ class ReproConfig:
     def out(self) -> Path:
         return Path(self.output_dir).resolve()
 
+    @property
+    def train_data(self) -> tuple[str, Path]:
+        """(repo id, root) of the dataset every model trains on."""
+        if self.cameras == "wrist":
+            return "local/seawave_reproduce_wrist", self.out / "dataset_wrist"
+        return "local/seawave_reproduce", self.out / "dataset"
+
 
 def steps_of(cfg: ReproConfig, name: str) -> int:
     return cfg.act_steps if name == "act" else cfg.steps
@@ -83,15 +97,20 @@ def steps_of(cfg: ReproConfig, name: str) -> int:
 def _train_job(cfg: ReproConfig, name: str) -> Job:
     out = cfg.out / "train" / name
     steps = steps_of(cfg, name)
-    save_freq = max(1, steps // cfg.checkpoints)
-    fresh = [str(BIN / "lerobot-train"), *MODELS[name], "--dataset.repo_id=local/seawave_reproduce",
-             f"--dataset.root={cfg.out / 'dataset'}", f"--output_dir={out}", f"--job_name={name}",
+    save_freq = max(1, -(-steps // cfg.checkpoints))  # rounded up: exactly --checkpoints of them, the last at --steps
+    repo_id, root = cfg.train_data
+    fresh = [str(BIN / "lerobot-train"), *MODELS[name], f"--dataset.repo_id={repo_id}",
+             f"--dataset.root={root}", f"--output_dir={out}", f"--job_name={name}",
              f"--steps={steps}", f"--batch_size={cfg.batch_size}", f"--save_freq={save_freq}",
              "--log_freq=50", "--num_workers=1", "--policy.push_to_hub=false", "--wandb.enable=false",
              f"--seed={1000 + cfg.seed}"]
     cmd = [sys.executable, "-m", "seawave_sim.reproduce.train_or_resume", str(out), "--", *fresh]
-    return Job(f"train_{name}", cmd, cores=1, needs=("generate",), env=THREADS,
+    return Job(f"train_{name}", cmd, cores=1, needs=(_data_job(cfg),), env=THREADS,
                estimate_min=steps * SECONDS_PER_UPDATE[name] / 60)
+
+
+def _data_job(cfg: ReproConfig) -> str:
+    return "hand_only" if cfg.cameras == "wrist" else "generate"
 
 
 def _bench_cmd(cfg: ReproConfig, policies: list[str], out: Path) -> list[str]:
@@ -114,8 +133,14 @@ def build_jobs(cfg: ReproConfig) -> list[Job]:
     jobs = [Job("generate", [str(BIN / "seawave-generate"), "--repo_id=local/seawave_reproduce",
                              f"--root={out / 'dataset'}", f"--num_episodes={cfg.episodes}", "--levels=[1,2,3,4]",
                              f"--image_size={cfg.image_size}", "--num_workers=2", f"--seed={cfg.seed}",
-                             f"--wrist_camera={str(cfg.wrist_camera).lower()}"],
+                             f"--wrist_camera={str(cfg.wrist_camera).lower()}",
+                             f"--expert_orientation={cfg.expert_orientation}"],
                 cores=2, env=THREADS, estimate_min=cfg.episodes / 110)]
+    if cfg.cameras == "wrist":
+        repo_id, root = cfg.train_data
+        jobs.append(Job("hand_only", [sys.executable, "-m", "seawave_sim.reproduce.hand_only", str(out / "dataset"),
+                                      "local/seawave_reproduce", str(root), repo_id],
+                        needs=("generate",), env=THREADS, estimate_min=cfg.episodes / 4000))
     order = sorted(cfg.models, key=lambda m: -SECONDS_PER_UPDATE[m])
     jobs += [_train_job(cfg, name) for name in order]
     jobs.append(Job("bench_builtins", _bench_cmd(cfg, list(BUILTINS), out / "bench" / "builtins"),
@@ -143,6 +168,25 @@ def estimate_minutes(jobs: list[Job], cores: int = 2) -> float:
     return sum(j.estimate_min * j.cores for j in jobs) / cores
 
 
+NOT_RESULTS = ("output_dir", "publish_dir")  # where things go, not what they are
+
+
+def settings_clash(cfg: ReproConfig) -> str | None:
+    """Finished stages are skipped by their markers, so a rerun into a folder made with other
+    settings would mix two runs' results: say which settings differ instead."""
+    saved = cfg.out / "reproduce_config.json"
+    if not saved.is_file():
+        return None
+    old = json.loads(saved.read_text())
+    new = json.loads(json.dumps(asdict(cfg)))
+    differ = [f"--{k}: {old.get(k, '(not recorded)')!r} there, {v!r} now" for k, v in new.items()
+              if k not in NOT_RESULTS and old.get(k) != v]
+    if not differ:
+        return None
+    return (f"{cfg.out} holds a run made with other settings ({'; '.join(differ)}). Rerun with its settings "
+            "to continue it, or give another --output_dir (or remove that folder) for a new run")
+
+
 def _flag(text: str) -> bool:
     if text.lower() not in ("true", "false", "1", "0"):
         raise argparse.ArgumentTypeError(f"expected true or false, got {text!r}")
@@ -163,6 +207,15 @@ def main(argv: list[str] | None = None) -> int:
     if unknown:
         print(f"reproduce: unknown models {sorted(unknown)}; valid: {', '.join(MODELS)}", file=sys.stderr)
         return 2
+    for name, value, valid in (("cameras", cfg.cameras, CAMERAS),
+                               ("expert_orientation", cfg.expert_orientation, EXPERT_ORIENTATIONS)):
+        if value not in valid:
+            print(f"reproduce: --{name}={value!r} is not one of {', '.join(valid)}", file=sys.stderr)
+            return 2
+    if cfg.cameras == "wrist" and not cfg.wrist_camera:
+        print("reproduce: --cameras=wrist trains on the hand camera, so it needs --wrist_camera=true "
+              "(or use --cameras=both)", file=sys.stderr)
+        return 2
     if (cfg.episodes < 8 or min(cfg.steps, cfg.act_steps) < cfg.checkpoints or cfg.image_size < 16
             or cfg.eval_episodes < 0):
         print("reproduce: need --episodes >= 8, --steps and --act_steps >= --checkpoints, --image_size >= 16 and "
@@ -172,6 +225,10 @@ def main(argv: list[str] | None = None) -> int:
         if not (REPO / config).is_file():
             print(f"reproduce: {config} is missing (run from a checkout of the repository)", file=sys.stderr)
             return 2
+    clash = settings_clash(cfg)
+    if clash:
+        print(f"reproduce: {clash}", file=sys.stderr)
+        return 2
     jobs = build_jobs(cfg)
     cfg.out.mkdir(parents=True, exist_ok=True)
     (cfg.out / "reproduce_config.json").write_text(json.dumps(asdict(cfg), indent=1))

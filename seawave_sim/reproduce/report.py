@@ -174,7 +174,9 @@ def write_report(cfg, walls: dict[str, float]) -> Path:
     protocol = ("the full protocol: 95 episodes per level and 120 per robustness scenario" if not cfg.eval_episodes
                 else f"the first {cfg.eval_episodes} protocol episodes of every level and robustness scenario "
                      f"(the full protocol has 95 and 120)")
-    cameras = "front and hand cameras" if cfg.wrist_camera else "front camera"
+    recorded = "front and hand cameras" if cfg.wrist_camera else "front camera"
+    cameras = (f"{recorded} recorded, {cfg.expert_orientation}-orientation expert; every model trains on "
+               + ("a hand-camera-only copy" if cfg.cameras == "wrist" else "all recorded cameras"))
     lines = ["# SeaWave reproduction on a 2-core CPU", "",
              f"Produced by `make reproduce` ({time.strftime('%Y-%m-%d')}, {platform.machine()}, "
              f"{cfg.episodes} demonstrations of levels 1-4 at {cfg.image_size} px ({cameras}), {cfg.steps} "
@@ -216,7 +218,8 @@ def write_report(cfg, walls: dict[str, float]) -> Path:
               f"--episodes={cfg.episodes} --image_size={cfg.image_size} --steps={cfg.steps} "
               f"--act_steps={cfg.act_steps} --batch_size={cfg.batch_size} --checkpoints={cfg.checkpoints} "
               f"--curve_episodes={cfg.curve_episodes} --eval_episodes={cfg.eval_episodes} "
-              f"--wrist_camera={str(cfg.wrist_camera).lower()} --seed={cfg.seed} --publish_dir=docs", "```", "",
+              f"--wrist_camera={str(cfg.wrist_camera).lower()} --cameras={cfg.cameras} "
+              f"--expert_orientation={cfg.expert_orientation} --seed={cfg.seed} --publish_dir=docs", "```", "",
               "The stages it ran, with their wall times (their logs: `outputs/reproduce/logs/<stage>.log`):", "",
               DOC_TEST_SKIP, "```bash"]
     from seawave_sim.reproduce.pipeline import REPO, build_jobs
