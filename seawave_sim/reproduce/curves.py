@@ -15,6 +15,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from seawave_sim.reproduce.jobs import stage_argv
+
 LOG_LINE = re.compile(r"step:(\d+[KMB]?)\b.*")
 RESUMED = re.compile(r"resuming from step (\d+)")  # seawave_sim.reproduce.train_or_resume
 BAR_STEP = re.compile(r"\|\s*(\d+)/\d+ \[")  # tqdm's exact count, printed just before the log line
@@ -50,13 +52,9 @@ def parse_losses(log_text: str, keys=("loss", "loss_act", "loss_scene")) -> dict
 
 
 def main(argv: list[str] | None = None) -> int:
-    argv = sys.argv[1:] if argv is None else argv
-    if argv[:1] in (["--help"], ["-h"]):
-        print(__doc__)
-        return 0
-    if len(argv) != 4:
-        print(__doc__, file=sys.stderr)
-        return 2
+    argv = stage_argv(argv, __doc__, lambda a: len(a) == 4)
+    if isinstance(argv, int):
+        return argv
     train_dir, curve_dir, image_size, n = Path(argv[0]), Path(argv[1]), int(argv[2]), int(argv[3])
     ckpts = checkpoints(train_dir)
     if not ckpts:

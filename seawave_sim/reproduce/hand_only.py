@@ -18,18 +18,16 @@ import subprocess
 import sys
 from pathlib import Path
 
+from seawave_sim.reproduce.jobs import stage_argv
+
 DROP = "observation.images.front"
 RECORDS = "meta/seawave_episodes.jsonl"  # not seawave_generation.json: the copy is not a run to resume
 
 
 def main(argv: list[str] | None = None) -> int:
-    argv = sys.argv[1:] if argv is None else argv
-    if argv[:1] in (["--help"], ["-h"]):
-        print(__doc__)
-        return 0
-    if len(argv) != 4:
-        print(__doc__, file=sys.stderr)
-        return 2
+    argv = stage_argv(argv, __doc__, lambda a: len(a) == 4)
+    if isinstance(argv, int):
+        return argv
     src, src_id, dst, dst_id = Path(argv[0]), argv[1], Path(argv[2]), argv[3]
     if not (src / "meta" / "info.json").is_file():
         print(f"hand_only: {src} is not a LeRobot dataset (no meta/info.json)", file=sys.stderr)

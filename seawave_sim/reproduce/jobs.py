@@ -118,5 +118,18 @@ def _clock(t0: float) -> str:
     return f"{s // 3600:d}:{s % 3600 // 60:02d}:{s % 60:02d}"
 
 
+def stage_argv(argv: list[str] | None, doc: str, valid) -> list[str] | int:
+    """The stage helpers' shared command line: `--help` prints the module's doc (exit 0), arguments
+    that `valid(argv)` rejects print it to stderr as usage (exit 2); otherwise the arguments."""
+    argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] in (["--help"], ["-h"]):
+        print(doc)
+        return 0
+    if not valid(argv):
+        print(doc, file=sys.stderr)
+        return 2
+    return argv
+
+
 def python_exe() -> str:
     return sys.executable

@@ -13,15 +13,13 @@ import subprocess
 import sys
 from pathlib import Path
 
+from seawave_sim.reproduce.jobs import stage_argv
+
 
 def main(argv: list[str] | None = None) -> int:
-    argv = sys.argv[1:] if argv is None else argv
-    if argv[:1] in (["--help"], ["-h"]):
-        print(__doc__)
-        return 0
-    if len(argv) < 3 or argv[1] != "--":
-        print(__doc__, file=sys.stderr)
-        return 2
+    argv = stage_argv(argv, __doc__, lambda a: len(a) >= 3 and a[1] == "--")
+    if isinstance(argv, int):
+        return argv
     bench, cmd = Path(argv[0]), argv[2:]
     out = next(Path(a.split("=", 1)[1]) for a in cmd if a.startswith("--output_dir="))
     out.mkdir(parents=True, exist_ok=True)

@@ -16,6 +16,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from seawave_sim.reproduce.jobs import stage_argv
+
 
 def checkpoint_step(out: Path) -> int | None:
     f = out / "checkpoints" / "last" / "training_state" / "training_step.json"
@@ -32,13 +34,9 @@ def wanted_steps(cmd: list[str]) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    argv = sys.argv[1:] if argv is None else argv
-    if argv[:1] in (["--help"], ["-h"]):
-        print(__doc__)
-        return 0
-    if len(argv) < 3 or argv[1] != "--":
-        print(__doc__, file=sys.stderr)
-        return 2
+    argv = stage_argv(argv, __doc__, lambda a: len(a) >= 3 and a[1] == "--")
+    if isinstance(argv, int):
+        return argv
     out, cmd = Path(argv[0]), argv[2:]
     steps, have = wanted_steps(cmd), checkpoint_step(out)
     if have is not None and have >= steps:
