@@ -110,7 +110,9 @@ def test_pipeline_plans_every_model_with_the_same_data_and_budget():
         assert f"--steps={steps}" in cmd and f"--save_freq={-(-steps // 3)}" in cmd  # 3 saves, the last at the end
         assert "--batch_size=16" in cmd and "--dataset.repo_id=local/seawave_reproduce_wrist" in cmd
         assert "--dataset.root=/tmp/x/dataset_wrist" in cmd and jobs[f"train_{m}"].needs == ("hand_only",)
-        assert jobs[f"bench_{m}"].needs == (f"train_{m}",)
+        assert jobs[f"bench_{m}"].needs == (f"train_{m}", "bench_builtins")  # the blind floor comes from there
+        bench = jobs[f"bench_{m}"].command
+        assert bench[bench.index("--") - 2:bench.index("--")] == ["/tmp/x/bench/builtins", "--policies=blind"]
         assert jobs[f"train_{m}"].env["OMP_NUM_THREADS"] == "1"
     assert set(jobs["bench_merge"].needs) == {f"bench_{m}" for m in MODELS} | {"bench_builtins"}
     assert any("--policies=[expert,blind,random]" in a for a in jobs["bench_builtins"].command)
@@ -219,3 +221,28 @@ def test_act_action_loss_is_drawn_in_the_loss_plot(tmp_path, monkeypatch):
             "act": "INFO ... step:50 loss:0.53 l1_loss:0.41 kld_loss:0.01\nINFO ... step:100 l1_loss:0.35\n"}
     report.plot_losses(logs, tmp_path / "losses.png")
     assert ("act (L1, not MSE)", [0.41, 0.35]) in drawn and ("surfer", [0.9]) in drawn
+
+
+def test_a_checkpoint_run_reuses_the_builtins_blind_episodes_instead_of_rerunning_them(tmp_path):
+    from seawave_sim.benchmark import cli
+    from seawave_sim.reproduce import merge
+    from seawave_sim.reproduce.pipeline import BIN
+
+    small = ["--tasks=[level_2]", "--n_episodes=2", "--image_size=32", "--episode_length=6", "--batch_size=2",
+             "--chart=false", "--use_async_envs=false"]
+    builtins, run = tmp_path / "builtins", tmp_path / "run"
+    assert cli.main(["--policies=[expert,blind]", *small, f"--output_dir={builtins}"]) == 0
+    blind = [x for x in (builtins / "episodes.jsonl").read_text().splitlines() if '"policy": "blind"' in x]
+    assert len(blind) == 2
+    # the benchmark adds the floor itself (--floor defaults to true): it must find it done
+    cmd = [str(BIN / "seawave-benchmark"), "--policies=[random]", *small, f"--output_dir={run}"]
+    assert merge.main([str(builtins), "--policies=blind", "--", *cmd]) == 0
+    lines = (run / "episodes.jsonl").read_text().splitlines()
+    by_policy = {p: [x for x in lines if json.loads(x)["policy"] == p] for p in ("blind", "random", "expert")}
+    assert by_policy["blind"] == blind  # the very records (their timings too): nothing rolled out again
+    assert len(by_policy["random"]) == 2 and not by_policy["expert"]  # only blind was asked for
+    results = json.loads((run / "results.json").read_text())["results"]
+    assert set(results) == {"random", "blind"}  # the floor is still in the checkpoint's own table
+    assert merge.main([str(builtins), "--policies=blind", "--", *cmd]) == 0  # a rerun copies nothing twice
+    assert (run / "episodes.jsonl").read_text().splitlines() == lines
+    assert merge.main([str(builtins), "--policies=blind", "--"]) == 2  # no command: usage, an error

@@ -1,13 +1,18 @@
-"""Pool the per-policy benchmark runs into one and let seawave-benchmark write the joint tables.
+"""Reuse finished benchmark episodes: copy records into a run's resume log, then run seawave-benchmark.
 
     python -m seawave_sim.reproduce.merge <bench_dir> -- seawave-benchmark --output_dir=<bench_dir>/all ...
+    python -m seawave_sim.reproduce.merge <bench_dir>/builtins --policies=blind -- seawave-benchmark --output_dir=<run> ...
 
-Every `<bench_dir>/*/episodes.jsonl` record is copied (once) into the joint run's resume log, so
-the benchmark finds every episode done and only builds results.json / results.md / results.png.
+The records come from `<dir>/episodes.jsonl`, or from every `<dir>/*/episodes.jsonl` when `<dir>`
+is a folder of runs; `--policies=a,b` keeps only those policies' records. Each is copied (once)
+into the target run's resume log, so the benchmark finds those episodes done: pooling every run
+only builds results.json / results.md / results.png, and a checkpoint's run reuses the blind
+floor that the built-ins' run measured on the same episodes instead of rolling it out again.
 """
 
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
@@ -16,23 +21,47 @@ from pathlib import Path
 from seawave_sim.reproduce.jobs import stage_argv
 
 
+def _valid(argv: list[str]) -> bool:
+    if "--" not in argv:
+        return False
+    head, cmd = argv[: argv.index("--")], argv[argv.index("--") + 1:]
+    flags = [a for a in head[1:] if a.startswith("--policies=")]
+    return len(head) in (1, 2) and len(head) - 1 == len(flags) and bool(cmd)
+
+
+def copy_records(src: Path, log: Path, policies: set[str] | None = None) -> int:
+    """Append src's records (of `policies`, or all) that `log` lacks; returns how many were added."""
+    sources = [src / "episodes.jsonl"] if (src / "episodes.jsonl").is_file() else sorted(src.glob("*/episodes.jsonl"))
+    seen = set(log.read_text(encoding="utf-8").splitlines()) if log.exists() else set()
+    added = 0
+    with log.open("a", encoding="utf-8") as f:
+        for path in sources:
+            if path.resolve() == log.resolve():
+                continue
+            for line in path.read_text(encoding="utf-8").splitlines():
+                if not line.strip() or line in seen:
+                    continue
+                if policies is not None and json.loads(line).get("policy") not in policies:
+                    continue
+                f.write(line + "\n")
+                seen.add(line)
+                added += 1
+    return added
+
+
 def main(argv: list[str] | None = None) -> int:
-    argv = stage_argv(argv, __doc__, lambda a: len(a) >= 3 and a[1] == "--")
+    argv = stage_argv(argv, __doc__, _valid)
     if isinstance(argv, int):
         return argv
-    bench, cmd = Path(argv[0]), argv[2:]
-    out = next(Path(a.split("=", 1)[1]) for a in cmd if a.startswith("--output_dir="))
+    head, cmd = argv[: argv.index("--")], argv[argv.index("--") + 1:]
+    policies = {p for a in head[1:] for p in a.split("=", 1)[1].split(",") if p} if len(head) > 1 else None
+    outs = [a.split("=", 1)[1] for a in cmd if a.startswith("--output_dir=")]
+    if not outs:
+        print("merge: the seawave-benchmark command needs --output_dir=", file=sys.stderr)
+        return 2
+    out = Path(outs[0])
     out.mkdir(parents=True, exist_ok=True)
-    log = out / "episodes.jsonl"
-    seen = set(log.read_text(encoding="utf-8").splitlines()) if log.exists() else set()
-    with log.open("a", encoding="utf-8") as f:
-        for src in sorted(bench.glob("*/episodes.jsonl")):
-            if src.parent == out:
-                continue
-            for line in src.read_text(encoding="utf-8").splitlines():
-                if line.strip() and line not in seen:
-                    f.write(line + "\n")
-                    seen.add(line)
+    copy_records(Path(head[0]), out / "episodes.jsonl", policies)
     return subprocess.run(cmd, env=os.environ).returncode
 
 

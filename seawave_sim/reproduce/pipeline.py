@@ -10,7 +10,8 @@ commanded-orientation expert (series S), a hand-camera-only copy of them that ev
 and 1200 for ACT (27-36 minutes of training each, two at a time: its ResNet-18 costs 3x per step),
 the first 32 protocol episodes of every level and robustness scenario (the same episodes for every
 policy; `--eval_episodes=0` runs the paper's full 95 per level and 120 per scenario, about 740 per
-policy, which alone takes about 2.5 hours for the eight policies here). `--cameras=both` trains
+policy, which adds about half an hour here: a checkpoint runs 60-75 episodes a minute beside
+another job, and the blind floor is rolled out once, in the built-ins' run). `--cameras=both` trains
 on both cameras instead (the 2026-12-12 run's setting).
 
 Everything runs on this machine's CPU, two jobs at a time (one core each: a training run is one
@@ -55,7 +56,9 @@ SECONDS_PER_UPDATE = {"surfer": 0.52, "surfer_no_sp": 0.40, "surfer_concat": 0.5
                       "act": 1.57}
 CAMERAS = ("wrist", "both")
 EXPERT_ORIENTATIONS = ("commanded", "measured")  # seawave-generate --expert_orientation
-EVAL_EPISODES_PER_MIN = 32  # one process stepping two envs beside another job (ACT 28), mostly 100-step failures
+# one checkpoint in one process stepping two envs beside another job: 59-76 (ACT 44) in the 2026-12-18
+# run, mostly 100-step failures (its bench logs; the blind floor is reused, not counted)
+EVAL_EPISODES_PER_MIN = 60
 CURVE_MODELS = ("surfer", "act")  # success vs step from their intermediate checkpoints
 BUILTINS = ("expert", "blind", "random")
 
@@ -83,9 +86,14 @@ class ReproConfig:
         return Path(self.output_dir).resolve()
 
     @property
+    def hand_only(self) -> bool:
+        """The models train on a hand-camera-only copy of the generated dataset."""
+        return self.cameras == "wrist"
+
+    @property
     def train_data(self) -> tuple[str, Path]:
         """(repo id, root) of the dataset every model trains on."""
-        if self.cameras == "wrist":
+        if self.hand_only:
             return "local/seawave_reproduce_wrist", self.out / "dataset_wrist"
         return "local/seawave_reproduce", self.out / "dataset"
 
@@ -110,7 +118,7 @@ def _train_job(cfg: ReproConfig, name: str) -> Job:
 
 
 def _data_job(cfg: ReproConfig) -> str:
-    return "hand_only" if cfg.cameras == "wrist" else "generate"
+    return "hand_only" if cfg.hand_only else "generate"
 
 
 def _bench_cmd(cfg: ReproConfig, policies: list[str], out: Path) -> list[str]:
@@ -136,7 +144,7 @@ def build_jobs(cfg: ReproConfig) -> list[Job]:
                              f"--wrist_camera={str(cfg.wrist_camera).lower()}",
                              f"--expert_orientation={cfg.expert_orientation}"],
                 cores=2, env=THREADS, estimate_min=cfg.episodes / 110)]
-    if cfg.cameras == "wrist":
+    if cfg.hand_only:
         repo_id, root = cfg.train_data
         jobs.append(Job("hand_only", [sys.executable, "-m", "seawave_sim.reproduce.hand_only", str(out / "dataset"),
                                       "local/seawave_reproduce", str(root), repo_id],
@@ -147,8 +155,11 @@ def build_jobs(cfg: ReproConfig) -> list[Job]:
                     env=THREADS, estimate_min=_eval_min(cfg, policies=3)))
     for name in order:
         ckpt = out / "train" / name
-        jobs.append(Job(f"bench_{name}", _bench_cmd(cfg, [str(ckpt)], out / "bench" / name),
-                        needs=(f"train_{name}",), env=THREADS, estimate_min=_eval_min(cfg)))
+        # the blind floor joins every table: its episodes come from the built-ins' run, not a rerun
+        reuse = [sys.executable, "-m", "seawave_sim.reproduce.merge", str(out / "bench" / "builtins"),
+                 "--policies=blind", "--"]
+        jobs.append(Job(f"bench_{name}", reuse + _bench_cmd(cfg, [str(ckpt)], out / "bench" / name),
+                        needs=(f"train_{name}", "bench_builtins"), env=THREADS, estimate_min=_eval_min(cfg)))
         if name in CURVE_MODELS:
             jobs.append(Job(f"curve_{name}", [sys.executable, "-m", "seawave_sim.reproduce.curves", str(ckpt),
                                               str(out / "curves" / name), str(cfg.image_size),
