@@ -70,7 +70,7 @@ class ReproConfig:
     episodes: int = 2000  # demonstrations, levels 1-4
     image_size: int = 96
     wrist_camera: bool = True  # also record the hand camera: the CPU recipe needs it
-    cameras: str = "wrist"  # what the models train on: "wrist" (a hand-only copy) or "both"
+    cameras: str = "wrist"  # what the models train on: "wrist" (a hand-only copy) or "both" (every camera recorded)
     expert_orientation: str = "commanded"  # the expert's rotation commands carry no tracking corrections
     steps: int = 4000
     act_steps: int = 1200  # ACT's budget in about the same training time (4000 steps would take 3x)
