@@ -6,6 +6,12 @@
 `success`: planned-expert attempts per skill (no recording), success rate and failure reasons.
 `throughput`: the full pipeline (plan, physics, render, encode, merge) at 224x224, 10 Hz, into a
 temporary dataset; episodes kept per minute, time per stage per episode, bytes per episode.
+`merge`: the end of every run, LeRobot's `aggregate_datasets` over the committed shards, timed
+with and without file packing (`--pack_files`) on N copies of one real shard (96 px, both
+cameras, levels 1-4: the reproduction's settings), and the frames of both layouts compared.
+
+    MUJOCO_GL=egl OMP_NUM_THREADS=1 python benchmarks/bench_generate.py merge --image_size 96 --shards 50 100 200
+
 `pushes`: the scripted expert pushes every catalog object the physical rules allow to be pushed,
 alone on a table at 5 placements, and counts clean pushes (the basis of the push exclusions in
 seawave_sim/data/skill_exclusions.yaml).
@@ -88,6 +94,66 @@ def throughput(args) -> None:
     _save(args, {"throughput": results})
 
 
+def merge(args) -> None:
+    from dataclasses import asdict
+
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    from seawave_sim.datagen.merge import merge_into
+    from seawave_sim.datagen.shards import EPISODES_FILE, SHARD_FILE, generate_shard
+
+    tmp = Path(tempfile.mkdtemp(prefix="bench_merge_"))
+    cfg = GenerateConfig(repo_id="local/bench_merge", levels=[1, 2, 3, 4], image_size=args.image_size,
+                         wrist_camera=True, expert_orientation="commanded", seed=args.seed, progress=False,
+                         **({"shard_size": args.shard_size} if args.shard_size else {}))
+    size = cfg.shard_size
+    t0 = time.perf_counter()
+    generate_shard(asdict(cfg), list(range(size)), str(tmp / "seed"))
+    one = next((tmp / "seed").glob("shard-*"))
+    print(f"one shard of {size} episodes generated in {time.perf_counter() - t0:.0f} s", flush=True)
+    results = {}
+    for n in args.shards:
+        work = tmp / f"work{n}"
+        for i in range(n):  # copies with their own slots: the merge only reads the shard files
+            dst = work / f"shard-{i * size:07d}"
+            shutil.copytree(one, dst)
+            info = json.loads((dst / "meta" / SHARD_FILE).read_text())
+            info["slots"] = list(range(i * size, (i + 1) * size))
+            (dst / "meta" / SHARD_FILE).write_text(json.dumps(info))
+            recs = [json.loads(x) for x in (dst / "meta" / EPISODES_FILE).read_text().splitlines()]
+            (dst / "meta" / EPISODES_FILE).write_text("".join(json.dumps({**r, "slot": i * size + j}) + "\n"
+                                                              for j, r in enumerate(recs)))
+        shards = sorted(work.glob("shard-*"))
+        row, frames = {"episodes": n * size, "shard_size": size}, {}
+        for pack in (False, True):
+            if pack and n > args.max_packed:
+                continue
+            root = tmp / f"out{n}_{'packed' if pack else 'per_shard'}"
+            t0 = time.perf_counter()
+            merge_into(root, cfg.repo_id, shards, cfg.identity(), pack_files=pack)
+            wall = time.perf_counter() - t0
+            mp4s = len(list(root.rglob("*.mp4")))
+            ds = LeRobotDataset(cfg.repo_id, root=root)
+            last = ds[ds.num_frames - 1]
+            frames[pack] = [last[k] for k in ds.meta.video_keys]
+            key = "packed" if pack else "per_shard"
+            row[key] = {"merge_s": wall, "mp4_files": mp4s, "parquet_files": len(list((root / "data").rglob("*.parquet"))),
+                        "bytes": sum(f.stat().st_size for f in root.rglob("*") if f.is_file())}
+            print(f"{n} shards ({n * size} episodes), {key}: merge {wall:.1f} s, {mp4s} mp4 files", flush=True)
+            if args.keep and not pack and n == max(args.shards):
+                shutil.rmtree(args.keep, ignore_errors=True)
+                shutil.move(root, args.keep)  # e.g. for bench_train.py --sample_cost against a packed dataset
+            shutil.rmtree(root, ignore_errors=True)
+        if len(frames) == 2:
+            row["last_frame_equal"] = all(bool((a == b).all()) for a, b in zip(frames[False], frames[True]))
+            row["speedup"] = row["packed"]["merge_s"] / row["per_shard"]["merge_s"]
+            print(f"  packed / per-shard = {row['speedup']:.1f}x; last frame identical: {row['last_frame_equal']}", flush=True)
+        results[f"{n}x{size}"] = row
+        shutil.rmtree(work, ignore_errors=True)
+    shutil.rmtree(tmp, ignore_errors=True)
+    _save(args, {"merge": results})
+
+
 PUSH_PLACES = [(0.40, 0.05, 0.3), (0.50, -0.12, 2.0), (0.45, 0.15, -1.0), (0.36, -0.15, 1.2), (0.52, 0.1, -2.5)]
 PUSH_TABLES = ["table_00", "table_03", "table_06", "table_04", "table_09"]
 
@@ -134,7 +200,7 @@ def _save(args, result) -> None:
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("mode", choices=["success", "throughput", "pushes"])
+    p.add_argument("mode", choices=["success", "throughput", "pushes", "merge"])
     p.add_argument("--skills", nargs="+", default=list(SKILLS))
     p.add_argument("--levels", nargs="+", type=int, default=[1])
     p.add_argument("--per_skill", type=int, default=20)
@@ -145,9 +211,13 @@ def main():
     p.add_argument("--vcodec", default="libsvtav1")
     p.add_argument("--no_streaming", action="store_true", help="throughput: PNG frames, then encode per episode")
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--shards", nargs="+", type=int, default=[50, 100], help="merge: shard counts to merge")
+    p.add_argument("--max_packed", type=int, default=200, help="merge: time packing only up to this many shards")
+    p.add_argument("--shard_size", type=int, default=0, help="merge: episodes per shard (default: seawave-generate's)")
+    p.add_argument("--keep", default="", help="merge: keep the largest unpacked result in this folder")
     p.add_argument("--scripted", action="store_true", help="success mode: the skills' waypoint expert instead")
     args = p.parse_args()
-    {"success": success, "throughput": throughput, "pushes": pushes}[args.mode](args)
+    {"success": success, "throughput": throughput, "pushes": pushes, "merge": merge}[args.mode](args)
 
 
 if __name__ == "__main__":

@@ -78,6 +78,7 @@ def test_resume_extends_and_a_rerun_adds_nothing(dataset, tmp_path):
     recs = episode_records(copy)
     assert s["episodes"] == 3 and [r["slot"] for r in recs] == [0, 1, 2]
     assert [r["seed"] for r in recs[:2]] == [r["seed"] for r in first]  # old episodes untouched
+    assert len(list(copy.rglob("*.mp4"))) == 3  # the old output's files are copied, not rewritten
     s = generate(small(copy, num_episodes=3))
     assert s["episodes"] == 3
     with pytest.raises(ConfigError, match="different settings"):
@@ -120,6 +121,39 @@ def test_shards_merge_without_ray(tmp_path):
     assert a["episodes"] == b["episodes"] == 1
     s = merge_into(cfg.root_path, cfg.repo_id, sorted(work.glob("shard-*")), cfg.identity())
     assert s["episodes"] == 2 and [r["slot"] for r in episode_records(cfg.root_path)] == [0, 1]
+
+
+def test_unpacked_files_keep_one_per_shard_and_read_as_packed_ones(tmp_path):
+    """The default merge copies each shard's mp4 and parquet (linear); LeRobot's packing rewrites the
+    growing files per shard. Both layouts must give every episode the same frames, at its own offsets."""
+    import torch
+    from dataclasses import asdict
+
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    cfg = small(tmp_path / "unused", skills=["pick", "knock_over"], num_episodes=3)
+    work = tmp_path / "work"
+    for slot in range(3):
+        generate_shard(asdict(cfg), [slot], str(work))
+    shards = sorted(work.glob("shard-*"))
+    roots = {}
+    for pack in (False, True):
+        roots[pack] = tmp_path / f"ds_{pack}"
+        merge_into(roots[pack], cfg.repo_id, shards, cfg.identity(), pack_files=pack)
+    for pattern in ("videos/**/*.mp4", "data/**/*.parquet"):  # one camera: a file per shard vs one file
+        assert [len(list(roots[p].glob(pattern))) for p in (False, True)] == [3, 1]
+    unpacked, packed = (LeRobotDataset(cfg.repo_id, root=roots[p]) for p in (False, True))
+    assert unpacked.num_frames == packed.num_frames
+    ends = [0]
+    for r in episode_records(roots[False]):
+        ends.append(ends[-1] + r["length"])
+    for i in sorted({*ends[:-1], *(e - 1 for e in ends[1:])}):  # first and last frame of every episode
+        a, b = unpacked[i], packed[i]
+        assert int(a["episode_index"]) == int(b["episode_index"])
+        assert torch.equal(a["observation.images.front"], b["observation.images.front"])
+        assert torch.equal(a["action"], b["action"]) and a["task"] == b["task"]
+    # the episodes differ, so a frame read at the wrong offset would show
+    assert not torch.equal(unpacked[0]["observation.images.front"], unpacked[ends[1]]["observation.images.front"])
 
 
 @pytest.mark.parametrize("flag,msg", [

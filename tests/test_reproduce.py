@@ -142,7 +142,8 @@ def test_hand_only_copy_drops_the_front_camera_and_keeps_frames_and_records(tmp_
 
     src, dst = tmp_path / "ds", tmp_path / "ds_wrist"
     generate(GenerateConfig(repo_id="local/two", root=str(src), num_episodes=2, skills=["push_front"],
-                            image_size=32, wrist_camera=True, progress=False).validate())
+                            image_size=32, wrist_camera=True, shard_size=1, progress=False).validate())
+    assert len(list((src / "videos").rglob("*.mp4"))) == 4  # a file per shard and camera: the copy reads both
     dst.mkdir()
     (dst / "junk").write_text("an interrupted copy")  # removed, not refused
     assert hand_only.main([str(src), "local/two", str(dst), "local/two_wrist"]) == 0

@@ -38,12 +38,17 @@ class GenerateConfig:
     seed: int = 0
     episode_length: int = 100  # control steps before an attempt counts as failed
     max_attempts: int = 5  # fresh scenes tried per slot before it is skipped
-    shard_size: int = 20  # episodes per committed shard: the unit of resume
+    # episodes per committed shard: the unit of resume and of the output's files (pack_files)
+    shard_size: int = 100
     planner_time_budget: float = 1.0  # s of RRTConnect per transit segment
     # measured | commanded: what the expert's rotation commands are measured from (PlannerConfig)
     expert_orientation: str = "measured"
     vcodec: str = "libsvtav1"  # LeRobot's default; all listed codecs are in PyAV's wheels
     streaming_encoding: bool = True  # LeRobot encodes frames as they are added (no PNG round trip)
+    # false: the final merge keeps each shard's mp4 and parquet files as they are (linear in the
+    # dataset); true: LeRobot's packing into ~200 MB videos and ~100 MB parquet, which rewrites the
+    # growing destination files once per shard (quadratic: BENCHMARKS.md). Frames are the same either way.
+    pack_files: bool = False
     backend: str = "local"  # local | ray (pip install .[distributed])
     ray_address: str | None = None  # join a running cluster ("auto", "host:6379"); default: start one with num_workers CPUs
     push_to_hub: bool = False

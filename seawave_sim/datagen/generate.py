@@ -184,7 +184,8 @@ def generate(cfg: GenerateConfig) -> dict:
     shards = committed_shards(work)
     prev = read_summary(root)
     if shards or prev is None:
-        summary = merge_into(root, cfg.repo_id, shards, identity, extra={"config": asdict(cfg)})
+        summary = merge_into(root, cfg.repo_id, shards, identity, extra={"config": asdict(cfg)},
+                             pack_files=cfg.pack_files)
         shutil.rmtree(work, ignore_errors=True)
     else:
         summary = prev

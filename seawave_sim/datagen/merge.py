@@ -46,8 +46,14 @@ def read_summary(root: Path) -> dict | None:
     return json.loads(p.read_text()) if p.exists() else None
 
 
-def merge_into(root: Path, repo_id: str, shards: list[Path], identity: dict, extra: dict | None = None) -> dict:
-    """Merge `shards` after the existing output at `root` (if any); returns the new summary."""
+def merge_into(root: Path, repo_id: str, shards: list[Path], identity: dict, extra: dict | None = None,
+               pack_files: bool = False) -> dict:
+    """Merge `shards` after the existing output at `root` (if any); returns the new summary.
+
+    `pack_files=False` keeps every source mp4 and data parquet as its own file (LeRobot's
+    `concatenate_videos=False, concatenate_data=False`): packing appends each shard by rewriting
+    the whole destination video (re-muxed) and parquet file, a cost that grows with the square of
+    the shard count. LeRobot always packs the small per-episode metadata."""
     from lerobot.datasets.aggregate import aggregate_datasets
 
     prev = read_summary(root)
@@ -74,7 +80,8 @@ def merge_into(root: Path, repo_id: str, shards: list[Path], identity: dict, ext
     tmp = root.parent / f".{root.name}.seawave-merge"
     shutil.rmtree(tmp, ignore_errors=True)
     if inputs:
-        aggregate_datasets(repo_ids=[repo_id] * len(inputs), aggr_repo_id=repo_id, roots=inputs, aggr_root=tmp)
+        aggregate_datasets(repo_ids=[repo_id] * len(inputs), aggr_repo_id=repo_id, roots=inputs, aggr_root=tmp,
+                           concatenate_videos=pack_files, concatenate_data=pack_files)
     else:
         (tmp / "meta").mkdir(parents=True)
     for i, r in enumerate(records):  # aggregate_datasets keeps input order: indices follow it
