@@ -100,7 +100,7 @@ def merge(args) -> None:
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
     from seawave_sim.datagen.merge import merge_into
-    from seawave_sim.datagen.shards import EPISODES_FILE, SHARD_FILE, generate_shard
+    from seawave_sim.datagen.shards import EPISODES_FILE, SHARD_FILE, folder_bytes, generate_shard
 
     tmp = Path(tempfile.mkdtemp(prefix="bench_merge_"))
     cfg = GenerateConfig(repo_id="local/bench_merge", levels=[1, 2, 3, 4], image_size=args.image_size,
@@ -138,7 +138,7 @@ def merge(args) -> None:
             frames[pack] = [last[k] for k in ds.meta.video_keys]
             key = "packed" if pack else "per_shard"
             row[key] = {"merge_s": wall, "mp4_files": mp4s, "parquet_files": len(list((root / "data").rglob("*.parquet"))),
-                        "bytes": sum(f.stat().st_size for f in root.rglob("*") if f.is_file())}
+                        "bytes": folder_bytes(root)}
             print(f"{n} shards ({n * size} episodes), {key}: merge {wall:.1f} s, {mp4s} mp4 files", flush=True)
             if args.keep and not pack and n == max(args.shards):
                 shutil.rmtree(args.keep, ignore_errors=True)
