@@ -13,7 +13,7 @@ encoder design the paper follows) uses; the EMA momentum 0.996 is I-JEPA's start
 from dataclasses import dataclass, field
 
 from lerobot.configs import NormalizationMode, PreTrainedConfig
-from lerobot.configs.types import FeatureType
+from lerobot.configs.types import FeatureType, PolicyFeature
 from lerobot.optim import AdamWConfig
 from lerobot.optim.schedulers import CosineAnnealingWithWarmupSchedulerConfig
 
@@ -332,6 +332,13 @@ class SurferConfig(PreTrainedConfig):
                              f"state dimensions (0..{state.shape[0] - 1}).")
         if self.target_loss_weight > 0:
             env = self.env_state_feature
+            if env is None and self.pretrained_path is not None:
+                # fine-tuning a checkpoint trained without the labels: LeRobot takes the features from its
+                # config, not from the dataset; the loss reads the labels from the batch (and says so there
+                # when the dataset lacks them), so the saved config lists them as a scratch run's would
+                self.input_features["observation.environment_state"] = PolicyFeature(
+                    type=FeatureType.ENV, shape=(ENV_STATE_DIM,))
+                env = self.env_state_feature
             if env is None or tuple(env.shape) != (ENV_STATE_DIM,):
                 raise ValueError(
                     f"`target_loss_weight` > 0 needs the dataset's 'observation.environment_state' ({ENV_STATE_DIM} numbers: "

@@ -8,7 +8,7 @@
     MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py roles CKPT N IMAGE_SIZE
     MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py gripper CKPT SKILL N IMAGE_SIZE
     OMP_NUM_THREADS=1 python scripts/diagnose_policy.py grads CKPT DATASET_ROOT
-    MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py where CKPT SKILL N IMAGE_SIZE [DATASET_ROOT]
+    MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/diagnose_policy.py where CKPT SKILL N IMAGE_SIZE [DATASET_ROOT] [--level=L]
 
 `consistency`: one dataset episode through the training path (LeRobotDataset frames, the policy's
 preprocessor) and through the evaluation path (the env rendering the episode's stored spec,
@@ -50,7 +50,10 @@ the target's and reference's x-y offset from the hand against the physics (the l
 the action module's pooled feature knows where the named objects are; whether the actions use it is
 what `reach` and `roles` then measure. With DATASET_ROOT, the first N SKILL episodes of that dataset
 instead (its training scenes, rebuilt from their stored specs): small errors there and large ones on
-the protocol say the head memorised its scenes.
+the protocol say the head memorised its scenes. `--level=L` (2-4) reads level L's episodes, where
+other objects share the table: it also says whether the target estimate lies nearer the named
+object than every other object (a head that finds objects but not the named one answers a
+distractor or their midpoint).
 """
 
 import re
@@ -418,27 +421,31 @@ def roles(ckpt: str, n: int, size: int) -> None:
               f"/ B {med[3]:+.2f}; moves differ by {med[4]:.1f} cm")
 
 
-def where(ckpt: str, skill: str, n: int, size: int, root: str | None = None) -> None:
+def where(ckpt: str, skill: str, n: int, size: int, root: str | None = None, level: int = 1) -> None:
     from lerobot.utils.constants import OBS_LANGUAGE_ATTENTION_MASK, OBS_LANGUAGE_TOKENS, OBS_STATE
 
     from seawave_sim.datagen.env_state import frame_env_state
 
     if root:
-        specs = [EpisodeSpec.from_dict(r["spec"]) for r in episode_records(root) if r["skill"] == skill][:n]
+        specs = [EpisodeSpec.from_dict(r["spec"]) for r in episode_records(root)
+                 if r["skill"] == skill and r["spec"]["level"] == level][:n]
     else:
-        specs = [s for s in protocol_episodes("level_1", 95, image_size=size) if s.skill == skill][:n]
+        specs = [s for s in protocol_episodes(f"level_{level}", 95, image_size=size) if s.skill == skill][:n]
     wrist = _wrist(ckpt)
-    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", image_size=size, wrist_camera=wrist), None)
+    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task=f"level_{level}", image_size=size, wrist_camera=wrist), None)
     policy, model = lp.policy, lp.policy.model
     if not hasattr(model, "target_head"):
         raise SystemExit(f"{ckpt} was trained without --policy.target_loss_weight: it has no target head")
     pre, env_pre = lp.processors["preprocessor"], lp.processors["env_preprocessor"]
     rows = []
     for spec in specs:
-        env = SeaWaveEnv(level=1, skills=[skill], image_size=size, wrist_camera=wrist)
+        env = SeaWaveEnv(level=level, skills=[skill], image_size=size, wrist_camera=wrist, variant=spec.variant)
         obs, _ = env.reset(options={"episode_spec": spec})
         o = _batch(obs)
         o["task"] = [env.task_description]
+        tcp = env.sim.controller.state()[:3]
+        others = [env.sim.object_pos(i)[:2] - tcp[:2] for i in range(len(env.sim.body_ids))
+                  if i not in (env.target_index, env.reference_index)]
         b = pre(env_pre(o))
         k = policy.config.n_obs_steps
         with torch.inference_mode():
@@ -447,11 +454,11 @@ def where(ckpt: str, skill: str, n: int, size: int, root: str | None = None) -> 
             _, pooled = model.predict_action(frames, b[OBS_STATE].unsqueeze(1).expand(-1, k, -1), text, return_pooled=True)
             guess = model.target_head(pooled)[0].numpy() / 10.0
         true = frame_env_state(env.sim, spec.skill, env.target_index, env.reference_index)
-        rows.append((spec, guess, true))
+        rows.append((spec, guess, true, others))
         env.close()
-    mean = np.mean([t[:6] for _, _, t in rows], axis=0)
+    mean = np.mean([t[:6] for _, _, t, _ in rows], axis=0)
     for name, sl, flag in (("target", slice(0, 2), 6), ("reference", slice(3, 5), 7)):
-        have = [(g, t) for _, g, t in rows if t[flag] > 0]
+        have = [(g, t) for _, g, t, _ in rows if t[flag] > 0]
         if not have:
             continue
         err = [100 * np.linalg.norm(g[sl] - t[sl]) for g, t in have]
@@ -460,13 +467,21 @@ def where(ckpt: str, skill: str, n: int, size: int, root: str | None = None) -> 
               f"of the mean offset {np.median(base):.1f} cm; {len(have)} episodes")
         for (g, t), e in zip(have, err):
             print(f"   true {np.round(100 * t[sl], 1)} cm, head {np.round(100 * g[sl], 1)} cm: {e:.1f} cm off")
-    both = [(g, t) for _, g, t in rows if t[6] > 0 and t[7] > 0]
+    both = [(g, t) for _, g, t, _ in rows if t[6] > 0 and t[7] > 0]
     if both:  # a head that sees both objects but cannot tell which is named answers their midpoint
         mid = [(t[0:2] + t[3:5]) / 2 for _, t in both]
         to_mid = [100 * np.linalg.norm(g[sl] - m) for (g, _), m in zip(both, mid) for sl in (slice(0, 2), slice(3, 5))]
         half = [100 * np.linalg.norm(t[0:2] - t[3:5]) / 2 for _, t in both]
         print(f"{skill}: both estimates from the midpoint of the two objects {np.median(to_mid):.1f} cm median; "
               f"half the distance between them {np.median(half):.1f} cm")
+    crowded = [(g, t, o) for _, g, t, o in rows if t[6] > 0 and o]
+    if crowded:  # levels 2-4: is the target estimate the named object's, or a distractor's?
+        to_t = [100 * np.linalg.norm(g[0:2] - t[0:2]) for g, t, _ in crowded]
+        to_o = [100 * min(np.linalg.norm(g[0:2] - x) for x in o) for g, _, o in crowded]
+        gap_o = [100 * min(np.linalg.norm(t[0:2] - x) for x in o) for _, t, o in crowded]
+        print(f"{skill} level {level}: target estimate {np.median(to_t):.1f} cm from the target, {np.median(to_o):.1f} cm "
+              f"from the nearest other object (median; target to nearest other {np.median(gap_o):.1f} cm); nearer the "
+              f"target than every other object in {sum(a < b for a, b in zip(to_t, to_o))} of {len(crowded)}")
 
 
 def grads(ckpt: str, root: str) -> None:
@@ -499,7 +514,10 @@ if __name__ == "__main__":
                                                  "gripper", "grads", "where"):
         sys.exit(__doc__)
     if sys.argv[1] == "where":
-        where(sys.argv[2], sys.argv[3], int(sys.argv[4]), int(sys.argv[5]), sys.argv[6] if len(sys.argv) > 6 else None)
+        opts = [a for a in sys.argv[6:] if a.startswith("--level=")]
+        rest = [a for a in sys.argv[6:] if a not in opts]
+        where(sys.argv[2], sys.argv[3], int(sys.argv[4]), int(sys.argv[5]), rest[0] if rest else None,
+              int(opts[-1].split("=", 1)[1]) if opts else 1)
     elif sys.argv[1] == "direction":
         direction(sys.argv[2], int(sys.argv[3]), int(sys.argv[4]))
     elif sys.argv[1] == "gripper":

@@ -201,6 +201,33 @@ def test_target_loss_without_labels_is_refused_before_training(labelled):
     assert not hasattr(policy.model, "target_head") and "loss_target" not in policy.forward(batch)[1]
 
 
+def test_a_checkpoint_trained_without_labels_is_fine_tuned_with_the_target_loss(labelled, tmp_path):
+    """`lerobot-train --policy.path=CKPT --policy.target_loss_weight=1` on a labelled dataset: the
+    checkpoint's config (its features) has no labels; its weights load and a new head is trained."""
+    import dataclasses
+
+    from lerobot_surfer.modeling_surfer import SurferPolicy
+
+    policy, batch = _policy_and_batch(labelled)
+    cfg = dataclasses.replace(policy.config, input_features={k: f for k, f in policy.config.input_features.items()
+                                                             if k != ENV_STATE_KEY})
+    SurferPolicy(cfg).save_pretrained(tmp_path / "ckpt")
+    saved = SurferPolicy.from_pretrained(tmp_path / "ckpt")
+    tuned_cfg = dataclasses.replace(saved.config, target_loss_weight=1.0)
+    with pytest.raises(ValueError, match="environment_state"):  # from scratch, no labels: refused up front
+        SurferPolicy(tuned_cfg)
+    tuned_cfg.pretrained_path = tmp_path / "ckpt"  # as lerobot-train sets it for --policy.path
+    tuned = SurferPolicy.from_pretrained(tmp_path / "ckpt", config=tuned_cfg)
+    assert tuned.config.env_state_feature.shape == (8,) and hasattr(tuned.model, "target_head")
+    for name, value in saved.state_dict().items():  # every weight of the checkpoint is the checkpoint's
+        torch.testing.assert_close(tuned.state_dict()[name], value)
+    tuned.train()
+    assert tuned.forward(batch)[1]["loss_target"] > 0
+    no_labels = {k: v for k, v in batch.items() if k != ENV_STATE_KEY}
+    with pytest.raises(KeyError, match="datagen.env_state"):  # a dataset without labels says so at once
+        tuned.forward(no_labels)
+
+
 def test_a_checkpoint_trained_with_labels_is_evaluated_without_them(labelled, tmp_path):
     """The labels are training-only: the env does not provide them and the policy does not read them."""
     from test_benchmark_surfer import _benchmark_checkpoint
