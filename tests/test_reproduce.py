@@ -224,7 +224,7 @@ def test_act_action_loss_is_drawn_in_the_loss_plot(tmp_path, monkeypatch):
     assert ("act (L1, not MSE)", [0.41, 0.35]) in drawn and ("surfer", [0.9]) in drawn
 
 
-def test_a_checkpoint_run_reuses_the_builtins_blind_episodes_instead_of_rerunning_them(tmp_path):
+def test_a_checkpoint_run_reuses_the_builtins_blind_episodes_instead_of_rerunning_them(tmp_path, capfd):
     from seawave_sim.benchmark import cli
     from seawave_sim.reproduce import merge
     from seawave_sim.reproduce.pipeline import BIN
@@ -237,7 +237,9 @@ def test_a_checkpoint_run_reuses_the_builtins_blind_episodes_instead_of_rerunnin
     assert len(blind) == 2
     # the benchmark adds the floor itself (--floor defaults to true): it must find it done
     cmd = [str(BIN / "seawave-benchmark"), "--policies=[random]", *small, f"--output_dir={run}"]
+    capfd.readouterr()
     assert merge.main([str(builtins), "--policies=blind", "--", *cmd]) == 0
+    assert "merge: 2 episode records of blind copied" in capfd.readouterr().err
     lines = (run / "episodes.jsonl").read_text().splitlines()
     by_policy = {p: [x for x in lines if json.loads(x)["policy"] == p] for p in ("blind", "random", "expert")}
     assert by_policy["blind"] == blind  # the very records (their timings too): nothing rolled out again
@@ -245,5 +247,6 @@ def test_a_checkpoint_run_reuses_the_builtins_blind_episodes_instead_of_rerunnin
     results = json.loads((run / "results.json").read_text())["results"]
     assert set(results) == {"random", "blind"}  # the floor is still in the checkpoint's own table
     assert merge.main([str(builtins), "--policies=blind", "--", *cmd]) == 0  # a rerun copies nothing twice
+    assert "merge: 0 episode records of blind copied" in capfd.readouterr().err
     assert (run / "episodes.jsonl").read_text().splitlines() == lines
     assert merge.main([str(builtins), "--policies=blind", "--"]) == 2  # no command: usage, an error

@@ -61,7 +61,10 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     out = Path(outs[0])
     out.mkdir(parents=True, exist_ok=True)
-    copy_records(Path(head[0]), out / "episodes.jsonl", policies)
+    added = copy_records(Path(head[0]), out / "episodes.jsonl", policies)
+    # 0 on a rerun (already copied) or when the source holds none: then the benchmark rolls them out
+    print(f"merge: {added} episode records of {', '.join(sorted(policies)) if policies else 'every policy'} copied "
+          f"from {head[0]} into {out / 'episodes.jsonl'}", file=sys.stderr)
     return subprocess.run(cmd, env=os.environ).returncode
 
 
