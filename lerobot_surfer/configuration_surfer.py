@@ -16,6 +16,7 @@ from lerobot.configs import NormalizationMode, PreTrainedConfig
 from lerobot.configs.types import FeatureType, PolicyFeature
 from lerobot.optim import AdamWConfig
 from lerobot.optim.schedulers import CosineAnnealingWithWarmupSchedulerConfig
+from lerobot.utils.constants import OBS_ENV_STATE
 
 VISION_ENCODERS = ("clip", "cnn")
 ACTION_HEADS = ("continuous", "discrete")
@@ -336,7 +337,7 @@ class SurferConfig(PreTrainedConfig):
                 # fine-tuning a checkpoint trained without the labels: LeRobot takes the features from its
                 # config, not from the dataset; the loss reads the labels from the batch (and says so there
                 # when the dataset lacks them), so the saved config lists them as a scratch run's would
-                self.input_features["observation.environment_state"] = PolicyFeature(
+                self.input_features[OBS_ENV_STATE] = PolicyFeature(
                     type=FeatureType.ENV, shape=(ENV_STATE_DIM,))
                 env = self.env_state_feature
             if env is None or tuple(env.shape) != (ENV_STATE_DIM,):
