@@ -10,7 +10,11 @@ approach, the fall path):
   Push guards are at least as tall as the target (up to 12 cm), so no sweep can pass over them.
 * push_aside: in the target's band, on the side the pusher comes from, close enough that shoving
   the target the other way drives it into the guard (which is then moving: disturbed) before it
-  has gone 10 cm.
+  has gone 10 cm. Target and guard form a pair, both within |y| <= 0.18 and each with its far side
+  clear, and the target is pushed away from the guard (to either side): either member could be the
+  one asked for, so the pair does not say which (seawave_sim/benchmark/layout_cues.py). Before
+  this the target was always pushed towards the middle with its guard outside it, which made it
+  the object nearest the hand in 78 % of level-2 episodes against 43 % chance.
 * knock_over (clean success needs the target toppled away from the robot): behind it in its lane,
   at least as tall as the target, so no forward sweep at any height reaches the target first; a
   second distractor stands beside it, where the target toppled sideways would land.

@@ -31,11 +31,13 @@ from seawave_sim.scene import (
     check_choice,
 )
 from seawave_sim.skills import get_skill
+from seawave_sim.skills.push import aside_direction
 from seawave_sim.tables import WORKSPACE_X, WORKSPACE_Y, table_ids
 
 DEFAULT_OBJECT_SET = "paper_train"
 MIN_GAP = 0.04  # m between object footprints (real shapes at their yaws), so a gripper fits between them
 GUARD_Y = 0.32  # |y| a guard distractor may reach (it is only met, never grasped)
+ASIDE_Y = 0.18  # |y| of push_aside targets: room to push 10 cm either way and stay in view
 DOOR_X, DOOR_Y = (0.58, 0.66), (-0.12, 0.12)  # cabinet centre ranges (m, base frame)
 DOOR_START_DEG = (30.0, 60.0)  # both door skills start ajar: the door's state does not tell which
 
@@ -97,6 +99,13 @@ def place_objects(names, rng, skill: str, door: DoorPlacement | None, target_ind
     kinds = guards.guard_kinds(skill, len(free), rng) if target_index is not None else []
     kind_of = dict(zip(free, kinds))
     push_dir = 0.0
+    # push_aside with a guard: target and guard form a pair either of which could be the one asked
+    # for (each stands on the other's pusher side), in the same band of y as the free distractors,
+    # so that the layout does not say which is the target (seawave_sim/benchmark/layout_cues.py)
+    pair = skill == "push_aside" and kinds == ["side"] and names[target_index] not in fixed
+    if pair:
+        push_dir = 1.0 if rng.random() < 0.5 else -1.0
+        offset = footprint(names[target_index]) + guards.ASIDE_GAP[1] + footprint(names[free[0]])
     for k, name in enumerate(names):
         r = footprint(name)
         if name in fixed:
@@ -116,12 +125,15 @@ def place_objects(names, rng, skill: str, door: DoorPlacement | None, target_ind
             if guard:
                 t = placed[target_index]
                 p = guards.sample_guard(kind, skill, rng, r, t[1], t[2], push_dir)
+            elif pair and k == target_index:  # its guard (at most `offset` away) fits in the band too
+                y_lo, y_hi = (-ASIDE_Y + offset, ASIDE_Y) if push_dir > 0 else (-ASIDE_Y, ASIDE_Y - offset)
+                p = np.array([rng.uniform(x_lo, x_hi), rng.uniform(y_lo, min(y_hi, ASIDE_Y))])
             else:
-                p = np.array([rng.uniform(x_lo, x_hi), rng.uniform(*WORKSPACE_Y)])
+                p = np.array([rng.uniform(x_lo, x_hi), rng.uniform(*((-ASIDE_Y, ASIDE_Y) if pair else WORKSPACE_Y))])
             yaw = float(rng.uniform(-math.pi, math.pi))
-            if k == target_index and skill == "push_aside":
-                p[1] = np.clip(p[1], -0.18, 0.18)  # room on the far side to push into
-            if not _in_workspace(p, guard):
+            if k == target_index and skill == "push_aside" and not pair:
+                p[1] = np.clip(p[1], -ASIDE_Y, ASIDE_Y)  # room on the far side to push into
+            if not _in_workspace(p, guard) or (pair and abs(p[1]) > ASIDE_Y):
                 continue
             if any(x0 - r < p[0] < x1 + r and y0 - r < p[1] < y1 + r for x0, x1, y0, y1 in keepout):
                 continue
@@ -134,15 +146,23 @@ def place_objects(names, rng, skill: str, door: DoorPlacement | None, target_ind
                 if target_index is not None and j == target_index and not _corridor_clear(q, r2, p, r, skill, push_dir):
                     ok = False
                     break
+                if pair and j == free[0] and not _corridor_clear(q, r2, p, r, skill, -push_dir):
+                    ok = False  # the guard's own far side stays clear: it could be pushed aside as well
+                    break
             if skill == "move_near" and k == 1 and np.linalg.norm(p - placed[0][1]) - r - placed[0][2] < 0.14:
                 ok = False  # B must start clearly apart from A, or "move A near B" is already true
             if ok:
                 placed.append((name, p, r, yaw, fp))
-                if k == target_index and skill == "push_aside":
-                    push_dir = -1.0 if p[1] > 0 else 1.0  # as PushAside.direction
+                if k == target_index and skill == "push_aside" and not pair:
+                    push_dir = -1.0 if p[1] > 0 else 1.0  # as aside_direction with nothing beside it
                 break
         else:
             raise SpecError(f"could not place {name!r} collision-free after {tries} tries")
+    if pair:
+        xy = np.array([q for _, q, _, _, _ in placed])
+        if aside_direction(xy, [r for _, _, r, _, _ in placed], target_index) != push_dir:
+            # the expert would push the other way than the side kept clear (the guard fell back)
+            raise SpecError("push_aside: the layout does not ask for the side kept clear")
     return [ObjectPlacement(n, float(p[0]), float(p[1]), yaw) for n, p, _, yaw, _ in placed]
 
 

@@ -7,6 +7,8 @@ disturbed.
 
 The expert closes the gripper, lowers it beside the object on the far side from the push
 direction, and sweeps through the object's position at a low height so it slides, not tips.
+push_aside's direction is away from the object beside the target (its guard), so that either
+member of such a pair could be the one asked for (see seawave_sim/guards.py).
 """
 
 from __future__ import annotations
@@ -20,6 +22,22 @@ PUSH_DISTANCE = 0.10  # m, the paper's success condition
 MAX_CROSS = 0.05  # m of drift across the push direction that clean success tolerates
 SWEEP = 0.17  # how far past the contact point the expert pushes
 PUSH_STANDOFF = 0.025  # m between the object's side and the finger centres before the sweep
+BAND_MARGIN = 0.05  # m: objects whose bounding circles come this close in x share a push_aside band
+
+
+def aside_direction(xy: np.ndarray, radii, target: int) -> float:
+    """The push_aside direction (+1 or -1 along y) a scene asks for: away from the nearest object
+    standing beside the target in its band (the guard, on the pusher's side), else away from the
+    nearer table edge. A pure function of the layout, shared by the scene generator and the expert."""
+    p, r = xy[target], radii[target]
+    nearest = {1.0: np.inf, -1.0: np.inf}
+    for j, q in enumerate(xy):
+        if j != target and abs(q[0] - p[0]) < r + radii[j] + BAND_MARGIN:
+            side = 1.0 if q[1] > p[1] else -1.0
+            nearest[side] = min(nearest[side], abs(q[1] - p[1]))
+    if nearest[1.0] != nearest[-1.0]:
+        return -1.0 if nearest[1.0] < nearest[-1.0] else 1.0
+    return -1.0 if p[1] > 0 else 1.0
 
 
 class _Push(Skill):
@@ -73,8 +91,9 @@ class PushAside(_Push):
     axis = 1
 
     def direction(self, sim, target):
-        # push towards the side with more free table (away from the nearer table edge)
-        return np.array([0.0, -1.0 if sim.initial_object_pos[target][1] > 0 else 1.0])
+        xy = np.array([p[:2] for p in sim.initial_object_pos])
+        radii = [footprint_radius(sim, j) for j in range(len(xy))]
+        return np.array([0.0, aside_direction(xy, radii, target)])
 
     def paper_success(self, sim, target, reference) -> bool:
         return bool(abs(self.displacement(sim, target)[1]) >= PUSH_DISTANCE)

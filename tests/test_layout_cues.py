@@ -1,0 +1,102 @@
+"""The layout alone must not say which object is the target (seawave_sim/benchmark/layout_cues.py),
+and push_aside's target and guard form a pair either of which the expert could push aside."""
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from seawave_sim.benchmark import layout_cues as lc
+from seawave_sim.skills.push import aside_direction
+
+SIMPLE = ("nearest_hand", "most_central", "nearest_robot", "farthest_robot")
+
+
+@pytest.fixture(scope="module")
+def table():
+    return lc.audit(levels=(2, 3), n=200)  # the protocol's own episodes: deterministic
+
+
+def pooled(table, skill):
+    rows = [table[level][skill] for level in table if skill in table[level]]
+    n = sum(r["n"] for r in rows)
+    return n, {k: sum(r[k] * r["n"] for r in rows) / n for k in ("chance", *lc.RULES)}
+
+
+@pytest.mark.parametrize("skill", ["pick", "place", "move_near", "push_aside"])
+def test_no_simple_layout_rule_finds_the_target_well_above_chance(table, skill):
+    n, row = pooled(table, skill)
+    assert n >= 40
+    for rule in SIMPLE:
+        assert row[rule] <= row["chance"] + 0.15, (skill, rule, row)
+
+
+def test_push_aside_target_is_not_singled_out_by_its_guard_or_the_hand(table):
+    # Before the pair layout its target was the object nearest the hand in 78 % and 79 % of the
+    # level-2 and level-3 episodes against 43 % chance; the guard beside it marks the pair, not the target.
+    _, row = pooled(table, "push_aside")
+    assert row["nearest_hand"] <= row["chance"] + 0.1, row
+    assert row["band_beside"] <= 0.55, row
+
+
+def test_the_audit_sees_a_planted_cue():
+    objects = [SimpleNamespace(name="Mug", x=0.60, y=0.20), SimpleNamespace(name="Yogurt", x=0.40, y=0.0),
+               SimpleNamespace(name="RubikCube", x=0.60, y=-0.20)]
+    spec = SimpleNamespace(target="Yogurt", scene=SimpleNamespace(objects=objects))
+    cues = lc.episode_cues(spec, lc.home_tcp_xy())
+    assert cues["nearest_hand"] == 1.0 and cues["most_central"] == 1.0 and cues["farthest_robot"] == 0.0
+    assert cues["lane_behind"] == pytest.approx(1 / 3)  # no object has one behind it: a uniform guess
+
+
+def test_aside_direction_pushes_away_from_the_neighbour_else_towards_the_middle():
+    radii = [0.04, 0.04, 0.04]
+    pair = np.array([[0.5, 0.10], [0.5, -0.05], [0.35, 0.25]])  # the third is out of the band
+    assert aside_direction(pair, radii, 0) == 1.0  # outwards, away from its guard
+    assert aside_direction(pair, radii, 1) == -1.0  # and the guard, were it asked for, the other way
+    alone = np.array([[0.5, 0.10], [0.35, 0.25]])
+    assert aside_direction(alone, radii[:2], 0) == -1.0
+
+
+def test_generated_push_aside_pairs_keep_the_push_side_clear():
+    from seawave_sim.benchmark.protocol import protocol_episodes
+    from seawave_sim.footprints import footprint
+
+    specs = [s for s in protocol_episodes("level_2", 120) if s.skill == "push_aside"]
+    outward = 0
+    for s in specs:
+        xy = np.array([[o.x, o.y] for o in s.scene.objects])
+        radii = [footprint(o.name).bounding_radius for o in s.scene.objects]
+        d = aside_direction(xy, radii, 0)  # the target is the scene's first object
+        outward += d * xy[0, 1] > 0
+        ahead = [j for j in range(1, len(xy)) if abs(xy[j, 0] - xy[0, 0]) < radii[0] + radii[j] + 0.05
+                 and (xy[j, 1] - xy[0, 1]) * d > 0]
+        assert not ahead, s.scene
+        assert abs(xy[0, 1]) <= 0.18
+    assert len(specs) >= 10 and 0 < outward < len(specs)  # both directions occur
+
+
+def test_the_expert_pushes_a_target_outwards_away_from_its_guard():
+    """Physics: a pair whose target is pushed away from the middle; the target moves >= 10 cm that
+    way, its guard stays put, and the episode is a clean success."""
+    from seawave_sim.env import SeaWaveEnv
+    from seawave_sim.policies import ScriptedExpert
+    from seawave_sim.scene import Camera, EpisodeSpec, ObjectPlacement, SceneSpec
+
+    objs = (ObjectPlacement("RubikCube", 0.50, 0.12, 0.0), ObjectPlacement("Yogurt", 0.50, -0.02, 0.0))
+    spec = EpisodeSpec(level=2, skill="push_aside", target="RubikCube", instruction="push the cube aside",
+                       scene=SceneSpec(table="table_00", objects=objs, camera=Camera(16, 16)))
+    env = SeaWaveEnv(level=2, image_size=16, episode_specs=[spec])
+    try:
+        obs, _ = env.reset(options={"episode_spec": spec})
+        guard0 = env.sim.object_pos(1).copy()
+        expert = ScriptedExpert(env)
+        for _ in range(150):
+            obs, _, term, trunc, info = env.step(expert.act(obs))
+            if term or trunc:
+                break
+        moved = env.sim.object_pos(0)[:2] - env.sim.initial_object_pos[0][:2]
+        assert moved[1] >= 0.10, moved
+        assert np.linalg.norm(env.sim.object_pos(1)[:2] - guard0[:2]) < 0.01
+        assert info["is_success"], env.episode_record
+    finally:
+        env.close()
