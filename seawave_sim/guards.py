@@ -18,6 +18,10 @@ approach, the fall path):
 * knock_over (clean success needs the target toppled away from the robot): behind it in its lane,
   at least as tall as the target, so no forward sweep at any height reaches the target first; a
   second distractor stands beside it, where the target toppled sideways would land.
+* A lane guard says "the object in front of me is the target" to a policy that reads the verb but
+  not the object's name. So at levels 2-4 push_front and knock_over scenes hold four objects: the
+  target and its lane guard, and a decoy placed as a target would be (room ahead, a lane guard of
+  its own behind it). knock_over's decoy is the target's side guard, and the target is the decoy's.
 
 (The door skills need no guards: their clean success needs the door moved by its handle.)
 All offsets are between bounding circles (what the experts use) and are sampled, so a guard's
@@ -34,12 +38,17 @@ LANE_GAP = {"push_front": (0.075, 0.10), "knock_over": (0.08, 0.10)}  # behind: 
 # drives the target into it (and sets it moving) before the target has gone 10 cm
 ASIDE_GAP = (0.07, 0.085)
 GUARDED = ("push_front", "push_aside", "knock_over")
+# A lane guard marks the object in front of it as the target, so these skills also get a decoy:
+# an object placed as their target would be (room ahead, another right behind it in its lane).
+DECOYED = ("push_front", "knock_over")
 
 
 def guard_kinds(skill: str, n_distractors: int, rng: np.random.Generator) -> list[str]:
     """Which guard each of the first distractors becomes (the rest are placed freely)."""
     if skill not in GUARDED or n_distractors == 0:
         return []
+    if skill in DECOYED and n_distractors >= 3:  # knock_over's decoy is its side guard as well
+        return ["lane", "side" if skill == "knock_over" else "decoy", "decoy_lane"]
     if skill == "knock_over":
         return ["lane", "side"][:n_distractors]
     return ["lane" if skill == "push_front" else "side"]

@@ -98,6 +98,8 @@ def place_objects(names, rng, skill: str, door: DoorPlacement | None, target_ind
     free = [k for k in range(first_free, len(names)) if names[k] not in fixed]  # distractors to place
     kinds = guards.guard_kinds(skill, len(free), rng) if target_index is not None else []
     kind_of = dict(zip(free, kinds))
+    decoy = free[1] if "decoy_lane" in kinds else None
+    anchors = {target_index, decoy} - {None}  # objects whose push or fall path is kept clear
     push_dir = 0.0
     # push_aside with a guard: target and guard form a pair either of which could be the one asked
     # for (each stands on the other's pusher side), in the same band of y as the free distractors,
@@ -115,16 +117,19 @@ def place_objects(names, rng, skill: str, door: DoorPlacement | None, target_ind
                 push_dir = -1.0 if o.y > 0 else 1.0
             continue
         x_lo, x_hi = WORKSPACE_X
-        if k == target_index and skill in ("push_front", "knock_over"):  # room ahead, and behind for a guard
-            x_hi = WORKSPACE_X[1] - 0.08
-            if kinds:
-                x_lo = max(x_lo, guards.target_x_low(skill, kinds, r, footprint(names[free[0]])))
         kind = kind_of.get(k)
+        if (k == target_index or kind == "decoy") and skill in ("push_front", "knock_over"):
+            x_hi = WORKSPACE_X[1] - 0.08  # room ahead, and behind for a guard
+            if kinds:
+                behind = names[free[0]] if k == target_index else names[free[2]]
+                x_lo = max(x_lo, guards.target_x_low(skill, kinds, r, footprint(behind)))
         for attempt in range(tries):
             guard = kind is not None and attempt < tries // 2  # then fall back to a free spot
-            if guard:
-                t = placed[target_index]
-                p = guards.sample_guard(kind, skill, rng, r, t[1], t[2], push_dir)
+            if guard and kind == "decoy":
+                p = np.array([rng.uniform(x_lo, x_hi), rng.uniform(*WORKSPACE_Y)])
+            elif guard:
+                t = placed[decoy if kind == "decoy_lane" else target_index]
+                p = guards.sample_guard("lane" if kind == "decoy_lane" else kind, skill, rng, r, t[1], t[2], push_dir)
             elif pair and k == target_index:  # its guard (at most `offset` away) fits in the band too
                 y_lo, y_hi = (-ASIDE_Y + offset, ASIDE_Y) if push_dir > 0 else (-ASIDE_Y, ASIDE_Y - offset)
                 p = np.array([rng.uniform(x_lo, x_hi), rng.uniform(y_lo, min(y_hi, ASIDE_Y))])
@@ -133,7 +138,7 @@ def place_objects(names, rng, skill: str, door: DoorPlacement | None, target_ind
             yaw = float(rng.uniform(-math.pi, math.pi))
             if k == target_index and skill == "push_aside" and not pair:
                 p[1] = np.clip(p[1], -ASIDE_Y, ASIDE_Y)  # room on the far side to push into
-            if not _in_workspace(p, guard) or (pair and abs(p[1]) > ASIDE_Y):
+            if not _in_workspace(p, guard and kind != "decoy") or (pair and abs(p[1]) > ASIDE_Y):
                 continue
             if any(x0 - r < p[0] < x1 + r and y0 - r < p[1] < y1 + r for x0, x1, y0, y1 in keepout):
                 continue
@@ -143,8 +148,11 @@ def place_objects(names, rng, skill: str, door: DoorPlacement | None, target_ind
                 if not footprints.clear(fp, fq, MIN_GAP):
                     ok = False
                     break
-                if target_index is not None and j == target_index and not _corridor_clear(q, r2, p, r, skill, push_dir):
+                if j in anchors and not _corridor_clear(q, r2, p, r, skill, push_dir):
                     ok = False
+                    break
+                if k == decoy and not _corridor_clear(p, r, q, r2, skill):
+                    ok = False  # the decoy's own path is clear too: it could be the target
                     break
                 if pair and j == free[0] and not _corridor_clear(q, r2, p, r, skill, -push_dir):
                     ok = False  # the guard's own far side stays clear: it could be pushed aside as well
@@ -264,6 +272,8 @@ def layout_scene(entry: dict, rng: np.random.Generator, variant: str, object_set
     table = str(rng.choice(table_ids("unseen" if variant == "unseen_background" else "train")))
     lighting = sample_lighting(variant, rng)
     n = n_objects(level, variant, rng)
+    if skill.name in guards.DECOYED and level >= 2:
+        n = max(n, 4)  # target and decoy, each with its lane guard (seawave_sim/guards.py)
     door, t_idx = None, None
     if skill.needs_door:
         door = DoorPlacement(float(rng.uniform(*DOOR_X)), float(rng.uniform(*DOOR_Y)),
@@ -281,6 +291,8 @@ def layout_scene(entry: dict, rng: np.random.Generator, variant: str, object_set
     names = base + extra
     if skill.name in guards.GUARDED and level >= 2:
         names = _with_guard(names, entry, skill.name, pool, rng)
+    if skill.name in guards.DECOYED and level >= 2 and len(names) >= 4:
+        names = _with_decoy(names, entry, skill.name, pool, rng)
 
     def make(objects) -> SceneSpec:
         return SceneSpec(table=table, objects=tuple(objects), door=door, lighting=lighting, camera=camera, seed=seed)
@@ -323,6 +335,40 @@ def _with_guard(names: list[str], entry: dict, skill: str, pool: list[str], rng:
         return names
     fixed = entry["level"] == 4 and entry.get("scene")
     return [names[0], g] + (names[1:] if fixed else names[2:])
+
+
+def _with_decoy(names: list[str], entry: dict, skill: str, pool: list[str], rng: np.random.Generator) -> list[str]:
+    """Make names[2] a decoy (an object that can do the skill and stands still) and names[3] a
+    guard of the height it needs: the scene's own objects where they fit, else from the pool in
+    place of a free distractor (level 4: added, its objects are the description's)."""
+    from seawave_sim.catalog import load_catalog
+
+    cat = load_catalog()
+    fixed = entry["level"] == 4 and entry.get("scene")
+    head, rest = names[:2], names[2:]
+
+    def swap_in(pick: str | None, fits, slot: int) -> bool:
+        nonlocal rest
+        have = [n for n in rest[slot:] if fits(cat.get(n))]
+        if have:
+            rest = rest[:slot] + [have[0]] + [n for n in rest[slot:] if n != have[0]]
+            return True
+        if pick is None:
+            return False
+        rest = rest[:slot] + [pick] + (rest[slot:] if fixed else rest[slot + 1:])
+        return True
+
+    def decoy_ok(o) -> bool:
+        return skill in o.skills and guards.stands_still(o)
+
+    unused = [p for p in pool if p not in names]
+    spare = sorted(p for p in unused if decoy_ok(cat.get(p)))
+    if not swap_in(str(rng.choice(spare)) if spare else None, decoy_ok, 0):
+        return names
+    lo, hi = guards.guard_height_range(skill, cat.get(rest[0]).height)
+    guard = guards.pick_guard(entry, skill, cat.get(rest[0]).height, [p for p in unused if p not in rest], rng, cat)
+    swap_in(guard, lambda o: lo <= o.height <= hi and guards.stands_still(o), 1)
+    return head + rest
 
 
 def complete_episode(spec: EpisodeSpec, seed: int, object_set: str = DEFAULT_OBJECT_SET, camera: Camera = Camera()) -> EpisodeSpec:

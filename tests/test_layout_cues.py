@@ -39,6 +39,36 @@ def test_push_aside_target_is_not_singled_out_by_its_guard_or_the_hand(table):
     assert row["band_beside"] <= 0.55, row
 
 
+@pytest.mark.parametrize("skill", ["push_front", "knock_over"])
+def test_a_lane_guard_does_not_single_out_the_target(table, skill):
+    # Before the decoys "the object with another right behind it" was the target in 100 % of the
+    # level-2 and 99-100 % of the level-3 episodes. Now a decoy stands as the target would, with its
+    # own lane guard: layout rules can at best choose between the two.
+    _, row = pooled(table, skill)
+    for rule in lc.RULES:
+        assert row[rule] <= 0.6, (skill, rule, row)
+
+
+def test_decoyed_scenes_hold_a_decoy_with_a_clear_path_and_its_own_guard():
+    from seawave_sim.benchmark.protocol import protocol_episodes
+    from seawave_sim.footprints import footprint
+
+    seen = 0
+    for s in protocol_episodes("level_2", 80):
+        if s.skill not in ("push_front", "knock_over"):
+            continue
+        seen += 1
+        assert len(s.scene.objects) == 4
+        xy = np.array([[o.x, o.y] for o in s.scene.objects])
+        radii = [footprint(o.name).bounding_radius for o in s.scene.objects]
+        fronts = [i for i in range(4) if lc._neighbours(xy, radii, i, 0, 0.11, True)]
+        assert 0 in fronts and len(fronts) == 2, s.scene  # the target and one decoy, each guarded
+        for i in fronts:  # nothing in either one's path ahead
+            assert not [j for j in range(4) if j != i and xy[j, 0] > xy[i, 0] - radii[i]
+                        and abs(xy[j, 1] - xy[i, 1]) < radii[i] + radii[j] + 0.05], s.scene
+    assert seen >= 15
+
+
 def test_the_audit_sees_a_planted_cue():
     objects = [SimpleNamespace(name="Mug", x=0.60, y=0.20), SimpleNamespace(name="Yogurt", x=0.40, y=0.0),
                SimpleNamespace(name="RubikCube", x=0.60, y=-0.20)]
