@@ -67,6 +67,11 @@ class SurferConfig(PreTrainedConfig):
             map's expected (x, y) on the patch grid (a spatial-softmax keypoint), so pooled tokens
             say where they look. Not in the paper; off in both presets (series D in docs/EXPERIMENTS.md:
             it helps a localisation probe, not yet a policy).
+        token_learner_text: let the instruction choose where TokenLearner's maps look (a query from
+            the instruction, a key from each patch, added to each map's logits; zero-initialised).
+            FiLM changes the features TokenLearner pools; this changes which patches it pools, so a
+            token can be the named object and its keypoint where it is. Not in the paper; off in
+            both presets (docs/EXPERIMENTS.md, series V).
         film_instruction: condition the CNN on the instruction with FiLM (Perez et al. 2018), as
             RT-1 and BC-Z do: after every conv stage's normalisation, a per-channel scale and shift
             predicted from the instruction embedding, initialised to the identity. The paper's
@@ -165,6 +170,7 @@ class SurferConfig(PreTrainedConfig):
     token_learner_hidden_dim: int = 64
     token_learner_coordinates: bool = False
     film_instruction: bool = False
+    token_learner_text: bool = False
     random_shift_pad: int = 0
     state_noise_std: float = 0.0
     state_mask_dims: tuple[int, ...] = ()
@@ -224,9 +230,11 @@ class SurferConfig(PreTrainedConfig):
         _check_choice("scene_condition", self.scene_condition, SCENE_CONDITIONS)
         _check_choice("scene_target", self.scene_target, SCENE_TARGETS)
         _check_choice("text_tokens", self.text_tokens, TEXT_TOKENS)
-        if self.text_tokens == "sequence" and (self.film_instruction or self.scene_condition == "instruction"):
-            raise ValueError("text_tokens='sequence' gives AP the instruction's tokens; film_instruction and "
-                             "scene_condition='instruction' condition on one vector and need text_tokens='pooled'.")
+        if self.text_tokens == "sequence" and (self.film_instruction or self.token_learner_text
+                                               or self.scene_condition == "instruction"):
+            raise ValueError("text_tokens='sequence' gives AP the instruction's tokens; film_instruction, "
+                             "token_learner_text and scene_condition='instruction' condition on one vector and "
+                             "need text_tokens='pooled'.")
         positive = {
             "n_obs_steps": self.n_obs_steps, "image_size": self.image_size, "dim_model": self.dim_model,
             "n_heads": self.n_heads, "n_layers": self.n_layers, "dim_feedforward": self.dim_feedforward,

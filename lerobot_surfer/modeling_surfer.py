@@ -199,7 +199,8 @@ class SurferModel(nn.Module):
             config.vision_tower_config = tower_config_dict(self.backbone.model)
         self.backbone.requires_grad_(not config.freeze_vision_encoder)
         side = grid_side(self.backbone.n_patches) if config.token_learner_coordinates else None
-        self.token_learner = TokenLearner(self.backbone.out_dim, s, config.token_learner_hidden_dim, side)
+        query_dim = d if config.token_learner_text else None  # the projected instruction
+        self.token_learner = TokenLearner(self.backbone.out_dim, s, config.token_learner_hidden_dim, side, query_dim)
         self.token_proj = nn.Linear(self.backbone.out_dim, d)
         self.text_encoder = TextEncoder(config.text_model_name, frozen=config.freeze_text_encoder,
                                         tower_config=config.text_tower_config if from_ckpt else None,
@@ -248,13 +249,15 @@ class SurferModel(nn.Module):
         """One (N, 3, H, W) tensor per camera -> (N, n_cams * S, D); `text` (N, D) is the FiLM
         condition of each image (ignored without film_instruction)."""
         cond = text if self.config.film_instruction else None
-        return torch.cat([proj(token_learner(backbone(img, cond))) for img in images], dim=1)
+        query = text if self.config.token_learner_text else None
+        return torch.cat([proj(token_learner(backbone(img, cond), query)) for img in images], dim=1)
 
     def tokenize_frames(self, images: list[Tensor], text: Tensor | None = None) -> Tensor:
         if self.config.freeze_vision_encoder:
             with torch.no_grad():
                 feats = [self.backbone(img) for img in images]
-            return torch.cat([self.token_proj(self.token_learner(f)) for f in feats], dim=1)
+            query = text if self.config.token_learner_text else None
+            return torch.cat([self.token_proj(self.token_learner(f, query)) for f in feats], dim=1)
         return self._tokenize(images, self.backbone, self.token_learner, self.token_proj, text)
 
     @torch.no_grad()

@@ -31,10 +31,18 @@ from seawave_sim.scene import (
     check_choice,
 )
 from seawave_sim.skills import get_skill
-from seawave_sim.skills.push import aside_direction
+from seawave_sim.skills.push import BAND_MARGIN, aside_direction
 from seawave_sim.tables import WORKSPACE_X, WORKSPACE_Y, table_ids
 
 DEFAULT_OBJECT_SET = "paper_train"
+# Changes whenever the generator lays out the same seed differently at levels 2-4 (level-1 scenes
+# have been laid out alike throughout): a dataset must not be resumed across such a change.
+LAYOUT_VERSION = "pairs-decoys-2026-12"  # push_aside pairs, push_front / knock_over decoys
+LEGACY_LAYOUT = "guards-2026-11"  # what datasets made before the version was recorded hold
+
+
+def layout_version(levels) -> str:
+    return LAYOUT_VERSION if any(lv >= 2 for lv in levels) else "level-1"
 MIN_GAP = 0.04  # m between object footprints (real shapes at their yaws), so a gripper fits between them
 GUARD_Y = 0.32  # |y| a guard distractor may reach (it is only met, never grasped)
 ASIDE_Y = 0.18  # |y| of push_aside targets: room to push 10 cm either way and stay in view
@@ -134,11 +142,11 @@ def place_objects(names, rng, skill: str, door: DoorPlacement | None, target_ind
                 y_lo, y_hi = (-ASIDE_Y + offset, ASIDE_Y) if push_dir > 0 else (-ASIDE_Y, ASIDE_Y - offset)
                 p = np.array([rng.uniform(x_lo, x_hi), rng.uniform(y_lo, min(y_hi, ASIDE_Y))])
             else:
-                p = np.array([rng.uniform(x_lo, x_hi), rng.uniform(*((-ASIDE_Y, ASIDE_Y) if pair else WORKSPACE_Y))])
+                p = np.array([rng.uniform(x_lo, x_hi), rng.uniform(*WORKSPACE_Y)])
             yaw = float(rng.uniform(-math.pi, math.pi))
             if k == target_index and skill == "push_aside" and not pair:
                 p[1] = np.clip(p[1], -ASIDE_Y, ASIDE_Y)  # room on the far side to push into
-            if not _in_workspace(p, guard and kind != "decoy") or (pair and abs(p[1]) > ASIDE_Y):
+            if not _in_workspace(p, guard and kind != "decoy") or (pair and k in (target_index, free[0]) and abs(p[1]) > ASIDE_Y):
                 continue
             if any(x0 - r < p[0] < x1 + r and y0 - r < p[1] < y1 + r for x0, x1, y0, y1 in keepout):
                 continue
@@ -168,9 +176,15 @@ def place_objects(names, rng, skill: str, door: DoorPlacement | None, target_ind
             raise SpecError(f"could not place {name!r} collision-free after {tries} tries")
     if pair:
         xy = np.array([q for _, q, _, _, _ in placed])
-        if aside_direction(xy, [r for _, _, r, _, _ in placed], target_index) != push_dir:
+        radii = [r for _, _, r, _, _ in placed]
+        if aside_direction(xy, radii, target_index) != push_dir:
             # the expert would push the other way than the side kept clear (the guard fell back)
             raise SpecError("push_aside: the layout does not ask for the side kept clear")
+        t, rt = xy[target_index], radii[target_index]
+        for j, (q, rq) in enumerate(zip(xy, radii)):
+            if (j != target_index and abs(q[0] - t[0]) < rt + rq + BAND_MARGIN and (q[1] - t[1]) * push_dir < 0
+                    and abs(q[1] - t[1]) - rt - rq < guards.ASIDE_GAP[0]):
+                raise SpecError("push_aside: no room for the hand between the target and its guard")
     return [ObjectPlacement(n, float(p[0]), float(p[1]), yaw) for n, p, _, yaw, _ in placed]
 
 

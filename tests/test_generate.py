@@ -298,3 +298,24 @@ def test_a_run_saved_before_a_setting_existed_resumes_with_its_default_and_refus
     assert _state(root, work, small(root).identity()) == (set(), 0)  # resumes: no error, nothing done yet
     with pytest.raises(ConfigError, match=r"'expert_orientation': \('measured', 'commanded'\)"):
         _state(root, work, small(root, expert_orientation="commanded").identity())
+
+
+def test_a_multi_level_dataset_made_before_the_layout_change_is_not_resumed(tmp_path):
+    """Levels 2-4 are laid out differently since push_aside pairs and decoys: resuming would mix
+    two layouts in one dataset. Level-1 datasets (laid out alike throughout) still resume."""
+    import json
+
+    from seawave_sim.datagen.generate import CONFIG_FILE, _state
+
+    for levels, refused in (([1, 2], True), ([1], False)):
+        root = tmp_path / f"ds{len(levels)}"
+        work = work_dir_for(root)
+        work.mkdir(parents=True)
+        old = small(root, levels=levels).identity()
+        del old["layout"]  # written before the key existed
+        (work / CONFIG_FILE).write_text(json.dumps(old))
+        if refused:
+            with pytest.raises(ConfigError, match="lays levels 2-4 out differently.*another --root"):
+                _state(root, work, small(root, levels=levels).identity())
+        else:
+            assert _state(root, work, small(root, levels=levels).identity()) == (set(), 0)

@@ -54,7 +54,8 @@ def test_film_needs_the_cnn():
 
 
 def test_sequence_text_tokens_refuse_the_options_that_need_one_vector():
-    for other in ({"vision_encoder": "cnn", "film_instruction": True}, {"scene_condition": "instruction"}):
+    for other in ({"vision_encoder": "cnn", "film_instruction": True}, {"scene_condition": "instruction"},
+                  {"token_learner_text": True}):
         with pytest.raises(ValueError, match="need text_tokens='pooled'"):
             SurferConfig(device="cpu", text_tokens="sequence", **other)
 

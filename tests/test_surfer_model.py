@@ -349,6 +349,42 @@ def test_film_starts_as_the_unconditioned_cnn_and_learns_to_depend_on_the_words(
     assert (after[0] - after[1]).abs().max() > 1e-6  # float32 noise is ~1e-7
 
 
+def test_text_queried_token_learner_starts_unconditioned_and_learns_to_look_where_the_words_say():
+    policy, cfg, meta = _policy(token_learner_text=True, use_scene_prediction=False)
+    batch, _, _ = tiny_batch(cfg, meta)
+    image = batch[IMG][:1, 0]
+    texts = ["pick up the red apple", "put the blue mug on the plate"]
+    tl = policy.model.token_learner
+    policy.eval()
+    with torch.no_grad():
+        before = _tokens_for(policy, image, texts)
+        unconditioned = policy.model.token_proj(_unqueried(tl, policy.model.backbone(image)))
+    torch.testing.assert_close(before[0], before[1])  # zero-initialised query: the words change nothing yet
+    torch.testing.assert_close(before[:1], unconditioned)
+    act, _, _ = _losses(policy.train(), batch)
+    parts = _parts_with_grad(policy, act.mean())
+    assert tl.query.weight.grad.abs().sum() > 0 and "text_proj" in parts
+    optimizer = torch.optim.AdamW(policy.get_optim_params(), lr=1e-2)
+    for _ in range(3):
+        loss, _ = policy.forward(batch)
+        loss.backward()
+        optimizer.step()
+        optimizer.zero_grad()
+    policy.eval()
+    with torch.no_grad():
+        after = _tokens_for(policy, image, texts)
+    assert (after[0] - after[1]).abs().max() > 1e-6
+
+
+def _unqueried(tl, feats):
+    """TokenLearner's maps from content alone (what token_learner_text=False computes with these weights)."""
+    weights = tl.attention(tl.norm(feats)).softmax(dim=1)
+    tokens = torch.einsum("bns,bnc->bsc", weights, feats)
+    if tl.coordinates is None:
+        return tokens
+    return tokens + tl.coordinates(torch.einsum("bns,nd->bsd", weights, tl.grid))
+
+
 def _plain(policy, images):
     """The backbone's stages without FiLM (what film_instruction=False computes with these weights)."""
     bb = policy.model.backbone
@@ -356,12 +392,15 @@ def _plain(policy, images):
     return tokens if bb.position is None else tokens + bb.position
 
 
-@pytest.mark.parametrize("overrides", [{"film_instruction": True}, {"text_tokens": "sequence"}])
+@pytest.mark.parametrize("overrides", [{"film_instruction": True}, {"text_tokens": "sequence"},
+                                       {"token_learner_text": True}])
 def test_instruction_options_round_trip_and_select_action(tmp_path, overrides):
     policy, cfg, meta = _policy(**overrides)
     batch, pre, post = tiny_batch(cfg, meta)
     if cfg.film_instruction:
         torch.nn.init.normal_(policy.model.backbone.film.weight, std=0.1)  # a conditioned network
+    if cfg.token_learner_text:
+        torch.nn.init.normal_(policy.model.token_learner.query.weight, std=0.1)
     policy.save_pretrained(tmp_path)
     loaded = SurferPolicy.from_pretrained(tmp_path)
     assert all(getattr(loaded.config, k) == v for k, v in overrides.items())

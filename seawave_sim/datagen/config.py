@@ -65,8 +65,10 @@ class GenerateConfig:
         return Path(HF_LEROBOT_HOME) / self.repo_id
 
     def identity(self) -> dict:
+        from seawave_sim.scene_gen import layout_version
+
         d = asdict(self)
-        return {k: d[k] for k in IDENTITY_KEYS}
+        return {**{k: d[k] for k in IDENTITY_KEYS}, "layout": layout_version(self.levels)}
 
     def validate(self) -> GenerateConfig:
         def need(ok: bool, msg: str):

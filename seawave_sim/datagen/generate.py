@@ -51,15 +51,20 @@ LEGACY_IDENTITY = {"wrist_camera": False, "expert_orientation": "measured"}
 def _state(root: Path, work: Path, identity: dict):
     """(covered slots, kept so far) from the output dataset and the committed shards; refuses to
     resume with settings that would change the episodes."""
+    from seawave_sim.scene_gen import LEGACY_LAYOUT
+
     prev = read_summary(root)
     saved = json.loads((work / CONFIG_FILE).read_text()) if (work / CONFIG_FILE).exists() else None
     for other in (prev and prev["identity"], saved):
         if other:  # datasets made before a key existed were made with its default
-            other = {**LEGACY_IDENTITY, **other}
+            legacy_layout = LEGACY_LAYOUT if any(lv >= 2 for lv in other.get("levels", [1])) else "level-1"
+            other = {**LEGACY_IDENTITY, "layout": legacy_layout, **other}
         if other and other != identity:
             diff = {k: (other.get(k), identity[k]) for k in identity if other.get(k) != identity[k]}
-            raise ConfigError(f"{root} was generated with different settings {diff} (old, new); "
-                              "use the same flags to resume, or another --root")
+            hint = ("the scene generator lays levels 2-4 out differently since these episodes were made "
+                    "(seawave_sim/scene_gen.py LAYOUT_VERSION): generate into another --root"
+                    if "layout" in diff else "use the same flags to resume, or another --root")
+            raise ConfigError(f"{root} was generated with different settings {diff} (old, new); {hint}")
     covered, skipped = set(), set()
     if prev:
         covered |= set(prev["covered_slots"])

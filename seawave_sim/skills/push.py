@@ -91,9 +91,12 @@ class PushAside(_Push):
     axis = 1
 
     def direction(self, sim, target):
-        xy = np.array([p[:2] for p in sim.initial_object_pos])
-        radii = [footprint_radius(sim, j) for j in range(len(xy))]
-        return np.array([0.0, aside_direction(xy, radii, target)])
+        # the generator's own inputs (spec positions, bounding radii), so both read the layout alike
+        from seawave_sim.footprints import footprint
+
+        objects = sim.spec.objects
+        xy = np.array([[o.x, o.y] for o in objects])
+        return np.array([0.0, aside_direction(xy, [footprint(o.name).bounding_radius for o in objects], target)])
 
     def paper_success(self, sim, target, reference) -> bool:
         return bool(abs(self.displacement(sim, target)[1]) >= PUSH_DISTANCE)
