@@ -4,6 +4,7 @@
     OMP_NUM_THREADS=1 python scripts/probe_binding.py make OUT.npz --protocol --n=96
     OMP_NUM_THREADS=1 python scripts/probe_binding.py train TRAIN.npz TEST.npz --steps=3000 \\
         [--policy.token_learner_text=true] [--policy.film_instruction=true] [--json=OUT.json]
+    OMP_NUM_THREADS=1 python scripts/probe_binding.py text [--n=3000] [--json=OUT.json]
 
 `make` renders scenes of levels 2-4 (skills with a target object) at reset, front camera, 96 px: the
 frame, the instruction, where the instruction's objects are relative to the hand (the labels of
@@ -17,6 +18,9 @@ TokenLearner, the instruction's projection, AP's cross-attention, the pooled fea
 the held-out scenes how far the estimate of the named object lies from it, against guessing the
 mean, and how often it lies nearer the named object than every other object (chance: 1/n).
 A policy at levels 2-4 cannot act on the named object if this path cannot say where it is.
+
+`text` asks the same of the words alone: can a linear map from the frozen text encoder's pooled
+embedding name the target object, on new train-split episodes and on test-split instructions?
 """
 
 from __future__ import annotations
@@ -143,6 +147,15 @@ def _pooled(model, batch, image):
     return model.predict_action(frames, states, text, return_pooled=True)[1]
 
 
+def nearer_named(objects: np.ndarray, named_offset: np.ndarray, estimate: np.ndarray) -> np.ndarray:
+    """Per scene: does the estimated offset from the hand lie nearer the named object (objects[:, 0],
+    (x, y) in the world; NaN rows pad) than every other object? Offsets are from the hand, which
+    `objects[:, 0] - named_offset` recovers."""
+    hand = objects[:, 0] - named_offset
+    d = np.linalg.norm(objects - hand[:, None] - estimate[:, None], axis=2)
+    return np.nan_to_num(d[:, 1:], nan=np.inf).min(1) > d[:, 0]
+
+
 @torch.no_grad()
 def evaluate(model, scenes: Scenes, mean_offset: np.ndarray) -> dict:
     model.eval()
@@ -156,13 +169,14 @@ def evaluate(model, scenes: Scenes, mean_offset: np.ndarray) -> dict:
     err = np.linalg.norm(est - true, axis=1)
     guess = np.linalg.norm(mean_offset[None] - true, axis=1)
     # offsets are from the hand, which starts at the same place in every scene: compare in that frame
-    hand = scenes.objects[:, 0] - true
-    rel = scenes.objects - hand[:, None]
-    d = np.linalg.norm(rel - est[:, None], axis=2)
-    nearer = np.nan_to_num(d[:, 1:], nan=np.inf).min(1) > d[:, 0]
+    nearer = nearer_named(scenes.objects, true, est)
     n_obj = (~np.isnan(scenes.objects[:, :, 0])).sum(1)
+    # the mean guess is nearer the named object more often than 1/n: targets stand where the layout
+    # puts candidates (e.g. in front of a guard), so it is the floor to beat, not 1/n
     out = {"n": len(err), "error_cm": 100 * float(err.mean()), "mean_guess_cm": 100 * float(guess.mean()),
-           "nearer": int(nearer.sum()), "chance": float((1.0 / n_obj).mean())}
+           "nearer": int(nearer.sum()),
+           "nearer_mean_guess": int(nearer_named(scenes.objects, true, np.broadcast_to(mean_offset, est.shape)).sum()),
+           "chance": float((1.0 / n_obj).mean())}
     for level in (2, 3, 4):
         m = scenes.level == level
         out[f"level_{level}"] = {"n": int(m.sum()), "error_cm": 100 * float(err[m].mean()),
@@ -205,7 +219,7 @@ def train(args, overrides: dict) -> None:
             curve.append({"step": it, "loss": loss.item(), "error_cm": res["error_cm"], "nearer": res["nearer"]})
             tqdm.write(f"step {it}: loss {loss.item():.3f}, held-out error {res['error_cm']:.1f} cm "
                        f"(mean guess {res['mean_guess_cm']:.1f}), nearer {res['nearer']}/{res['n']} "
-                       f"(chance {res['chance']:.0%})")
+                       f"(mean guess {res['nearer_mean_guess']}, 1/n {res['chance']:.0%})")
     train_sub = Scenes.__new__(Scenes)  # the same measure on as many training scenes
     k = min(len(te), len(tr))
     for name in ("image", "tokens", "mask", "label"):
@@ -216,6 +230,57 @@ def train(args, overrides: dict) -> None:
               "train_scenes": len(tr), "wall_min": (time.time() - t0) / 60, "held_out": evaluate(model, te, mean_offset),
               "training_scenes": evaluate(model, train_sub, mean_offset), "curve": curve}
     print(json.dumps({k: v for k, v in result.items() if k != "curve"}, indent=1))
+    if args.json:
+        Path(args.json).write_text(json.dumps(result, indent=1))
+
+
+def text_probe(args) -> None:
+    """How well does the frozen text encoder's pooled embedding name the target? A linear classifier
+    (the target's catalog id) trained on train-split instructions, scored per level on new
+    train-split episodes and on test-split ones (the protocol's phrasings, never trained on)."""
+    from lerobot_surfer.encoders import TextEncoder
+    from lerobot_surfer.processor_surfer import SurferTokenizerProcessorStep
+    from seawave_sim.scene_gen import sample_episode
+
+    name = json.loads(CPU_PRESET.read_text())["policy"]["text_model_name"]
+    step = SurferTokenizerProcessorStep(tokenizer_name=name, max_length=32)
+    encoder = TextEncoder(name, frozen=True)
+    rng = np.random.default_rng(args.seed)
+
+    def episodes(split: str, n: int, base: int):
+        return [sample_episode(base + i, level=int(rng.integers(2, 5)), skills=TARGET_SKILLS, split=split)
+                for i in tqdm(range(n), desc=f"{split} instructions", unit="ep")]
+
+    def embed(specs) -> torch.Tensor:
+        texts = [s.instruction for s in specs]
+        out = []
+        for i in range(0, len(texts), 128):
+            tok = step._tokenize_text(texts[i:i + 128])
+            out.append(encoder(tok["input_ids"], tok["attention_mask"].bool()))
+        return torch.cat(out)
+
+    train, new, test = episodes("train", args.n, 0), episodes("train", args.n_test, 10**7), episodes("test", args.n_test, 2 * 10**7)
+    classes = sorted({s.target for s in train + new + test})
+    label = lambda specs: torch.tensor([classes.index(s.target) for s in specs])  # noqa: E731
+    x, y = embed(train), label(train)
+    mean, std = x.mean(0), x.std(0) + 1e-6
+    clf = torch.nn.Linear(x.shape[1], len(classes))
+    opt = torch.optim.LBFGS(clf.parameters(), max_iter=500, line_search_fn="strong_wolfe")
+
+    def closure():
+        opt.zero_grad()
+        loss = torch.nn.functional.cross_entropy(clf((x - mean) / std), y) + 1e-3 * clf.weight.pow(2).sum()
+        loss.backward()
+        return loss
+
+    opt.step(closure)
+    result = {"text_model": name, "classes": len(classes), "train_instructions": len(train)}
+    with torch.no_grad():
+        for tag, specs in (("train_split_new_episodes", new), ("test_split", test)):
+            hit = (clf((embed(specs) - mean) / std).argmax(1) == label(specs)).numpy()
+            levels = np.array([s.level for s in specs])
+            result[tag] = {f"level_{lv}": f"{int(hit[levels == lv].sum())}/{int((levels == lv).sum())}" for lv in (2, 3, 4)}
+    print(json.dumps(result, indent=1))
     if args.json:
         Path(args.json).write_text(json.dumps(result, indent=1))
 
@@ -237,9 +302,18 @@ def main(argv=None) -> None:
     t.add_argument("--eval_every", type=int, default=500)
     t.add_argument("--seed", type=int, default=0)
     t.add_argument("--json", default=None)
+    x = sub.add_parser("text")
+    x.add_argument("--n", type=int, default=3000, help="train-split instructions to fit on")
+    x.add_argument("--n_test", type=int, default=600, help="episodes of each held-out set")
+    x.add_argument("--seed", type=int, default=0)
+    x.add_argument("--json", default=None)
     args, rest = p.parse_known_args(argv)
     torch.set_num_threads(1)
-    if args.cmd == "make":
+    if args.cmd == "text":
+        if rest:
+            p.error(f"unknown arguments {rest}")
+        text_probe(args)
+    elif args.cmd == "make":
         if rest:
             p.error(f"unknown arguments {rest}")
         make(args)

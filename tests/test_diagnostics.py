@@ -50,3 +50,27 @@ def test_stage_counts_follow_the_expert_through_a_place_episode_and_not_a_random
     assert expert == dict(grasped=1, lifted_5cm=1, set_down=1, released=1, success=1)
     rand = diagnose_policy.stage_counts(pol.load_policy("random", env_cfg, None), [spec], size, False)
     assert rand["lifted_5cm"] == 0 and rand["set_down"] == 0 and rand["success"] == 0
+
+
+def test_probe_binding_counts_an_estimate_as_binding_only_when_nearest_the_named_object(tmp_path):
+    import numpy as np
+
+    import probe_binding
+
+    nan = np.nan
+    # hand at (0.3, 0.0) in both scenes; named object first, NaN rows pad
+    objects = np.array([[[0.5, 0.1], [0.5, -0.1], [nan, nan]],
+                        [[0.6, 0.0], [0.4, 0.0], [0.6, 0.2]]])
+    named = objects[:, 0] - np.array([0.3, 0.0])
+    on_target = named.copy()
+    between = np.array([[0.2, 0.0], [0.3, 0.15]])  # equidistant, then nearer the third object
+    assert probe_binding.nearer_named(objects, named, on_target).tolist() == [True, True]
+    assert probe_binding.nearer_named(objects, named, between).tolist() == [False, False]
+    assert probe_binding.nearer_named(objects, named, named + np.array([0.0, 0.05])).tolist() == [True, True]
+    # a bad override fails before any scene is read
+    try:
+        probe_binding.main(["train", str(tmp_path / "missing.npz"), str(tmp_path / "missing.npz"), "--policy.dim_model=-1"])
+    except ValueError as e:
+        assert "dim_model" in str(e)
+    else:
+        raise AssertionError("a negative dim_model was accepted")

@@ -337,6 +337,11 @@ def test_film_starts_as_the_unconditioned_cnn_and_learns_to_depend_on_the_words(
     act, _, _ = _losses(policy.train(), batch)
     parts = _parts_with_grad(policy, act.mean())
     assert policy.model.backbone.film.weight.grad.abs().sum() > 0 and "text_proj" in parts
+    assert _word_effect_after_training(policy, batch, image, texts) > 1e-6  # float32 noise is ~1e-7
+
+
+def _word_effect_after_training(policy, batch, image, texts) -> float:
+    """Three optimiser steps, then how much the frame tokens of one image differ between two instructions."""
     optimizer = torch.optim.AdamW(policy.get_optim_params(), lr=1e-2)
     for _ in range(3):
         loss, _ = policy.forward(batch)
@@ -346,7 +351,7 @@ def test_film_starts_as_the_unconditioned_cnn_and_learns_to_depend_on_the_words(
     policy.eval()
     with torch.no_grad():
         after = _tokens_for(policy, image, texts)
-    assert (after[0] - after[1]).abs().max() > 1e-6  # float32 noise is ~1e-7
+    return (after[0] - after[1]).abs().max().item()
 
 
 def test_text_queried_token_learner_starts_unconditioned_and_learns_to_look_where_the_words_say():
@@ -364,16 +369,7 @@ def test_text_queried_token_learner_starts_unconditioned_and_learns_to_look_wher
     act, _, _ = _losses(policy.train(), batch)
     parts = _parts_with_grad(policy, act.mean())
     assert tl.query.weight.grad.abs().sum() > 0 and "text_proj" in parts
-    optimizer = torch.optim.AdamW(policy.get_optim_params(), lr=1e-2)
-    for _ in range(3):
-        loss, _ = policy.forward(batch)
-        loss.backward()
-        optimizer.step()
-        optimizer.zero_grad()
-    policy.eval()
-    with torch.no_grad():
-        after = _tokens_for(policy, image, texts)
-    assert (after[0] - after[1]).abs().max() > 1e-6
+    assert _word_effect_after_training(policy, batch, image, texts) > 1e-6
 
 
 def _unqueried(tl, feats):
