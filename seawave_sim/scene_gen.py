@@ -39,15 +39,16 @@ DEFAULT_OBJECT_SET = "paper_train"
 # have been laid out alike throughout): a dataset must not be resumed across such a change.
 LAYOUT_VERSION = "pairs-decoys-2026-12"  # push_aside pairs, push_front / knock_over decoys
 LEGACY_LAYOUT = "guards-2026-11"  # what datasets made before the version was recorded hold
-
-
-def layout_version(levels) -> str:
-    return LAYOUT_VERSION if any(lv >= 2 for lv in levels) else "level-1"
 MIN_GAP = 0.04  # m between object footprints (real shapes at their yaws), so a gripper fits between them
 GUARD_Y = 0.32  # |y| a guard distractor may reach (it is only met, never grasped)
 ASIDE_Y = 0.18  # |y| of push_aside targets: room to push 10 cm either way and stay in view
 DOOR_X, DOOR_Y = (0.58, 0.66), (-0.12, 0.12)  # cabinet centre ranges (m, base frame)
 DOOR_START_DEG = (30.0, 60.0)  # both door skills start ajar: the door's state does not tell which
+
+
+def layout_version(levels, version: str = LAYOUT_VERSION) -> str:
+    """What a dataset of these levels records as its layout (`version` for levels 2-4)."""
+    return version if any(lv >= 2 for lv in levels) else "level-1"
 
 
 def footprint(name: str) -> float:

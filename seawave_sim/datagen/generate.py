@@ -51,14 +51,13 @@ LEGACY_IDENTITY = {"wrist_camera": False, "expert_orientation": "measured"}
 def _state(root: Path, work: Path, identity: dict):
     """(covered slots, kept so far) from the output dataset and the committed shards; refuses to
     resume with settings that would change the episodes."""
-    from seawave_sim.scene_gen import LEGACY_LAYOUT
+    from seawave_sim.scene_gen import LEGACY_LAYOUT, layout_version
 
     prev = read_summary(root)
     saved = json.loads((work / CONFIG_FILE).read_text()) if (work / CONFIG_FILE).exists() else None
     for other in (prev and prev["identity"], saved):
         if other:  # datasets made before a key existed were made with its default
-            legacy_layout = LEGACY_LAYOUT if any(lv >= 2 for lv in other.get("levels", [1])) else "level-1"
-            other = {**LEGACY_IDENTITY, "layout": legacy_layout, **other}
+            other = {**LEGACY_IDENTITY, "layout": layout_version(other.get("levels", [1]), LEGACY_LAYOUT), **other}
         if other and other != identity:
             diff = {k: (other.get(k), identity[k]) for k in identity if other.get(k) != identity[k]}
             hint = ("the scene generator lays levels 2-4 out differently since these episodes were made "
