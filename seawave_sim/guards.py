@@ -22,6 +22,11 @@ approach, the fall path):
   not the object's name. So at levels 2-4 push_front and knock_over scenes hold four objects: the
   target and its lane guard, and a decoy placed as a target would be (room ahead, a lane guard of
   its own behind it). knock_over's decoy is the target's side guard, and the target is the decoy's.
+  Its height is within DECOY_HEIGHT_RATIO of the target's, as likely taller as shorter, so neither
+  "the shorter front" (a sweep passes over it) nor "the taller front" marks the target.
+* A scene that lacks any of these (missing_guards: place_objects fell back to a free spot, or a
+  level-4 description's own layout had no room) is not used: scene_gen.sample_episode draws another
+  instruction.
 
 (The door skills need no guards: their clean success needs the door moved by its handle.)
 All offsets are between bounding circles (what the experts use) and are sampled, so a guard's
@@ -78,6 +83,20 @@ def sample_guard(kind: str, skill: str, rng: np.random.Generator, r: float, targ
     return np.array([tx + rng.uniform(-0.02, 0.02), ty + side * (r_target + gap + r)])
 
 
+# knock_over's decoy is within this ratio of the target's height either way: a much shorter one
+# lets a sweep pass over it to the target (level 3 drew a 9 cm glue stick beside 21 cm bottles), a
+# band rather than "at least as tall" keeps "the taller of the two" from marking either
+DECOY_HEIGHT_RATIO = 1.5
+HEIGHT_TIE = 0.015  # m: heights this close count as equal (about a pixel at 96 px), for decoys and the audit
+MIN_DECOY_CHOICES = 3  # fewer decoys than this in the object set: draw from the whole catalog too
+
+
+def decoy_height_range(skill: str, target_height: float) -> tuple[float, float]:
+    if skill != "knock_over":
+        return 0.0, np.inf
+    return target_height / DECOY_HEIGHT_RATIO, target_height * DECOY_HEIGHT_RATIO
+
+
 PUSH_GUARD_MAX_H = 0.12  # m: a taller guard right behind a push target stands in the arm's way
 
 
@@ -98,14 +117,15 @@ def stands_still(o) -> bool:
 
 
 def pick_guard(entry: dict, skill: str, target_height: float, pool: list[str], rng: np.random.Generator,
-               catalog) -> str | None:
+               catalog, exclude=()) -> str | None:
     """A guard of the height guard_height_range asks for: from the scene's object set if it has
     one, else from the whole catalog (any object the level's rules allow beside the target that
-    stands still); None if there is none."""
+    stands still), none of `exclude` (the scene's objects so far); None if there is none."""
     lo, hi = guard_height_range(skill, target_height)
 
     def fits(o) -> bool:
         return (lo <= o.height <= hi and stands_still(o) and o.id not in (entry.get("target"), entry.get("reference"))
+                and o.id not in exclude
                 and o.category not in set(entry.get("avoid_categories") or ()))
 
     for ids in (pool, list(catalog.ids())):
@@ -113,3 +133,35 @@ def pick_guard(entry: dict, skill: str, target_height: float, pool: list[str], r
         if cands:
             return str(rng.choice(cands))
     return None
+
+
+def _beside(d, rt: float, rj: float, along: int, reach: float) -> bool:
+    """d (the other object minus the target, in the table plane) lies in the target's lane
+    (along=0) or band (along=1), its footprint within `reach` of the target's."""
+    return abs(d[1 - along]) < 0.03 and 0 < abs(d[along]) - rt - rj < reach
+
+
+def _lane_guarded(skill: str, xy, radii, i: int) -> bool:
+    reach = LANE_GAP[skill][1] + 0.01
+    return any(j != i and xy[j][0] < xy[i][0] and _beside(xy[j] - xy[i], radii[i], radii[j], 0, reach)
+               for j in range(len(xy)))
+
+
+def missing_guards(skill: str, xy, radii, t: int) -> list[str]:
+    """The guards a level 2-4 target of this skill needs that the layout lacks ([] for skills
+    without guards), and for the skills in DECOYED a decoy with its own lane guard: the
+    place_objects fallbacks (a guard put on a free spot, a level-4 description's own layout) can
+    leave a target that a sweep reaches first, or the only object with a guard behind it."""
+    if skill not in GUARDED:
+        return []
+    xy = np.asarray(xy, dtype=float)
+    rt = radii[t]
+    beside = [_beside(xy[j] - xy[t], rt, radii[j], 1, 0.135 if skill == "knock_over" else ASIDE_GAP[1] + 0.01)
+              for j in range(len(xy)) if j != t]
+    if skill == "push_aside":
+        return [] if any(beside) else ["side"]
+    need = {"lane": _lane_guarded(skill, xy, radii, t),
+            "decoy": any(_lane_guarded(skill, xy, radii, j) for j in range(len(xy)) if j != t)}
+    if skill == "knock_over":
+        need["side"] = any(beside)
+    return [k for k, ok in need.items() if not ok]

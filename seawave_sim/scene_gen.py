@@ -37,12 +37,13 @@ from seawave_sim.tables import WORKSPACE_X, WORKSPACE_Y, table_ids
 DEFAULT_OBJECT_SET = "paper_train"
 # Changes whenever the generator lays out the same seed differently at levels 2-4 (level-1 scenes
 # have been laid out alike throughout): a dataset must not be resumed across such a change.
-LAYOUT_VERSION = "pairs-decoys-2026-12"  # push_aside pairs, push_front / knock_over decoys
+LAYOUT_VERSION = "guarded-2026-12"  # push_aside pairs, push_front / knock_over decoys, no unguarded targets
 LEGACY_LAYOUT = "guards-2026-11"  # what datasets made before the version was recorded hold
 MIN_GAP = 0.04  # m between object footprints (real shapes at their yaws), so a gripper fits between them
 GUARD_Y = 0.32  # |y| a guard distractor may reach (it is only met, never grasped)
 ASIDE_Y = 0.18  # |y| of push_aside targets: room to push 10 cm either way and stay in view
 DOOR_X, DOOR_Y = (0.58, 0.66), (-0.12, 0.12)  # cabinet centre ranges (m, base frame)
+GUARD_REDRAWS = 12  # instructions drawn at most for a scene whose target has its guards
 DOOR_START_DEG = (30.0, 60.0)  # both door skills start ajar: the door's state does not tell which
 
 
@@ -241,7 +242,9 @@ def sample_episode(
     Move-A-near-B reference) plus distractors that cannot be confused with them. A level-4
     instruction describes its target relative to the scene it was written for, so its scene keeps
     those objects; the layout is re-sampled and kept only if the resolver still finds exactly
-    the target in it (else the instruction's own layout is used).
+    the target in it (else the instruction's own layout is used). A scene whose target lacks the
+    guards its skill needs (guards.missing_guards: a level-4 description's own layout with no room
+    for them) is not used: another instruction is drawn, so a sweep cannot win it.
     """
     from seawave_sim.instructions.library import draw_instruction
     from seawave_sim.scene import SKILLS
@@ -264,8 +267,12 @@ def sample_episode(
     if skill is not None:
         check_choice(f"skill (level-{level} {split} instructions exist for)", skill, available)
     skill = get_skill(skill or drawn)
-    entry = draw_instruction(list(lib), level, skill.name, split, random.Random(f"seawave-episode-{seed}"))
-    scene = layout_scene(entry, rng, variant, object_set, camera, seed)
+    for attempt in range(GUARD_REDRAWS):
+        suffix = f"/{attempt}" if attempt else ""  # attempt 0: the draw made before redraws existed
+        entry = draw_instruction(list(lib), level, skill.name, split, random.Random(f"seawave-episode-{seed}{suffix}"))
+        scene = layout_scene(entry, rng, variant, object_set, camera, seed)
+        if level < 2 or skill.needs_door or not _missing_guards(scene, skill.name, entry["target"]):
+            break
     return EpisodeSpec(
         level=level,
         skill=skill.name,
@@ -276,6 +283,12 @@ def sample_episode(
         instruction_id=entry["id"],
         variant=variant,
     )
+
+
+def _missing_guards(scene: SceneSpec, skill: str, target: str) -> list[str]:
+    names = [o.name for o in scene.objects]
+    return guards.missing_guards(skill, [[o.x, o.y] for o in scene.objects], [footprint(n) for n in names],
+                                 names.index(target))
 
 
 def layout_scene(entry: dict, rng: np.random.Generator, variant: str, object_set: str, camera: Camera, seed: int) -> SceneSpec:
@@ -345,7 +358,7 @@ def _with_guard(names: list[str], entry: dict, skill: str, pool: list[str], rng:
     ok = [n for n in names[1:] if lo <= cat.get(n).height <= hi and guards.stands_still(cat.get(n))]
     if ok:
         return [names[0], ok[0]] + [n for n in names[1:] if n != ok[0]]
-    g = guards.pick_guard(entry, skill, cat.get(names[0]).height, [p for p in pool if p not in names], rng, cat)
+    g = guards.pick_guard(entry, skill, cat.get(names[0]).height, [p for p in pool if p not in names], rng, cat, exclude=names)
     if g is None:
         return names
     fixed = entry["level"] == 4 and entry.get("scene")
@@ -353,9 +366,10 @@ def _with_guard(names: list[str], entry: dict, skill: str, pool: list[str], rng:
 
 
 def _with_decoy(names: list[str], entry: dict, skill: str, pool: list[str], rng: np.random.Generator) -> list[str]:
-    """Make names[2] a decoy (an object that can do the skill and stands still) and names[3] a
-    guard of the height it needs: the scene's own objects where they fit, else from the pool in
-    place of a free distractor (level 4: added, its objects are the description's)."""
+    """Make names[2] a decoy (an object that can do the skill, stands still and, for knock_over, is
+    about as tall as the target: guards.decoy_height_range) and names[3] a guard of the height it
+    needs: the scene's own objects where they fit, else from the pool (the catalog where the pool
+    has too few) in place of a free distractor (level 4: added, its objects are the description's)."""
     from seawave_sim.catalog import load_catalog
 
     cat = load_catalog()
@@ -373,15 +387,32 @@ def _with_decoy(names: list[str], entry: dict, skill: str, pool: list[str], rng:
         rest = rest[:slot] + [pick] + (rest[slot:] if fixed else rest[slot + 1:])
         return True
 
+    lo, hi = guards.decoy_height_range(skill, cat.get(names[0]).height)
+
     def decoy_ok(o) -> bool:
-        return skill in o.skills and guards.stands_still(o)
+        return skill in o.skills and guards.stands_still(o) and lo <= o.height <= hi
 
     unused = [p for p in pool if p not in names]
     spare = sorted(p for p in unused if decoy_ok(cat.get(p)))
+    if len(spare) < guards.MIN_DECOY_CHOICES:  # too few in the object set: one decoy would recur in every scene
+        avoid = set(entry.get("avoid_categories") or ())
+        spare += sorted(i for i in cat.ids() if i not in names and i not in spare and i != entry.get("reference")
+                        and cat.get(i).category not in avoid and decoy_ok(cat.get(i)))
+    # as likely taller as shorter than the target, where both exist (a coin decides the side)
+    h, up = cat.get(names[0]).height, rng.random() < 0.5
+
+    def on_side(o) -> bool:  # within guards.HEIGHT_TIE of the target counts as either side
+        return o.height >= h - guards.HEIGHT_TIE if up else o.height <= h + guards.HEIGHT_TIE
+
+    if any(on_side(cat.get(p)) for p in [n for n in rest if decoy_ok(cat.get(n))] + spare):
+        in_band = decoy_ok
+        decoy_ok = lambda o: in_band(o) and on_side(o)  # noqa: E731
+        spare = [p for p in spare if decoy_ok(cat.get(p))]
     if not swap_in(str(rng.choice(spare)) if spare else None, decoy_ok, 0):
         return names
     lo, hi = guards.guard_height_range(skill, cat.get(rest[0]).height)
-    guard = guards.pick_guard(entry, skill, cat.get(rest[0]).height, [p for p in unused if p not in rest], rng, cat)
+    guard = guards.pick_guard(entry, skill, cat.get(rest[0]).height, [p for p in unused if p not in rest], rng, cat,
+                              exclude=head + rest)
     swap_in(guard, lambda o: lo <= o.height <= hi and guards.stands_still(o), 1)
     return head + rest
 

@@ -130,3 +130,56 @@ def test_the_expert_pushes_a_target_outwards_away_from_its_guard():
         assert info["is_success"], env.episode_record
     finally:
         env.close()
+
+
+def test_missing_guards_names_what_a_layout_lacks():
+    from seawave_sim.guards import missing_guards
+
+    r = [0.03, 0.03, 0.03, 0.03]
+    target, lane, decoy, decoy_lane = [0.50, 0.0], [0.34, 0.0], [0.50, 0.16], [0.34, 0.16]
+    assert missing_guards("push_front", [target, lane, decoy, decoy_lane], r, 0) == []
+    assert missing_guards("push_front", [target, [0.34, -0.2], decoy, decoy_lane], r, 0) == ["lane"]
+    assert missing_guards("push_front", [target, lane, decoy, [0.30, 0.30]], r, 0) == ["decoy"]
+    # knock_over's decoy doubles as its side guard; far off to the side it is neither
+    assert missing_guards("knock_over", [target, lane, decoy, decoy_lane], r, 0) == []
+    assert missing_guards("knock_over", [target, lane, [0.50, 0.28], [0.34, 0.28]], r, 0) == ["side"]
+    assert missing_guards("push_aside", [target, [0.50, 0.14]], r[:2], 0) == []
+    assert missing_guards("push_aside", [target, [0.30, 0.14]], r[:2], 0) == ["side"]
+    assert missing_guards("pick", [target], r[:1], 0) == []
+
+
+@pytest.mark.parametrize("task", ["level_4", "distractors"])
+def test_every_guarded_protocol_target_has_its_guards(task):
+    # Before the redraw, 8 of 16 knock_over and 9 of 16 push_front episodes of level 4 kept a
+    # description's own layout with no guard (room for none): the blind program won 8 of 25 of those.
+    from seawave_sim import guards
+    from seawave_sim.benchmark.protocol import protocol_episodes
+    from seawave_sim.footprints import footprint
+
+    seen = 0
+    for s in protocol_episodes(task, 96):
+        if s.skill not in guards.GUARDED:
+            continue
+        names = [o.name for o in s.scene.objects]
+        assert len(set(names)) == len(names), names  # a guard is never a second copy of an object
+        xy = [[o.x, o.y] for o in s.scene.objects]
+        radii = [footprint(n).bounding_radius for n in names]
+        assert not guards.missing_guards(s.skill, xy, radii, names.index(s.target)), (s.instruction_id, s.scene)
+        seen += 1
+    assert seen >= 30
+
+
+def test_knock_over_decoys_are_as_often_taller_as_shorter_and_vary():
+    # Level 3 used to draw the same 9 cm glue stick as the decoy beside 21 cm bottles in all 15 of
+    # its protocol episodes (the object set offers no other non-drink): "the taller front" was the target.
+    from seawave_sim.benchmark.protocol import protocol_episodes
+    from seawave_sim.catalog import load_catalog
+    from seawave_sim.guards import HEIGHT_TIE
+
+    cat = load_catalog()
+    specs = protocol_episodes("level_3", 120, skills=["knock_over"])
+    decoys = [s.scene.objects[2].name for s in specs]
+    taller = sum(cat.get(s.target).height > cat.get(d).height + HEIGHT_TIE for s, d in zip(specs, decoys))
+    shorter = sum(cat.get(s.target).height < cat.get(d).height - HEIGHT_TIE for s, d in zip(specs, decoys))
+    assert len(set(decoys)) >= 8, decoys
+    assert abs(taller - shorter) <= 0.2 * len(specs), (taller, shorter)

@@ -23,8 +23,9 @@ from functools import lru_cache
 import numpy as np
 
 # Rules that read only the layout: each gives the objects it would choose among (uniformly).
-# The first four are the simple ones; the last two read the guards' structure (seawave_sim/guards.py):
-# an object with another right behind it in its lane, or right beside it in its band.
+# The first four are the simple ones; the next two read the guards' structure (seawave_sim/guards.py):
+# an object with another right behind it in its lane, or right beside it in its band; the last
+# adds the objects' heights (catalog) to the first of those.
 def _neighbours(xy, radii, i, along: int, reach: float, behind_only: bool) -> bool:
     across = 1 - along
     for j in range(len(xy)):
@@ -36,13 +37,29 @@ def _neighbours(xy, radii, i, along: int, reach: float, behind_only: bool) -> bo
     return False
 
 
+def _lane_fronts(xy, r) -> list[int]:
+    return [i for i in range(len(xy)) if _neighbours(xy, r, i, 0, 0.11, True)]
+
+
+def _tallest_front(xy, r, h) -> list[int]:
+    """Among the objects with another right behind them, the tallest (all those within
+    guards.HEIGHT_TIE of it tie: a centimetre is about a pixel at 96 px)."""
+    from seawave_sim.guards import HEIGHT_TIE
+
+    fronts = _lane_fronts(xy, r)
+    top = max((h[i] for i in fronts), default=None)
+    return [i for i in fronts if h[i] >= top - HEIGHT_TIE]
+
+
 RULES = {
-    "nearest_hand": lambda xy, r, hand: [int(np.argmin(np.linalg.norm(xy - hand, axis=1)))],
-    "most_central": lambda xy, r, hand: [int(np.argmin(np.abs(xy[:, 1])))],
-    "nearest_robot": lambda xy, r, hand: [int(np.argmin(xy[:, 0]))],
-    "farthest_robot": lambda xy, r, hand: [int(np.argmax(xy[:, 0]))],
-    "lane_behind": lambda xy, r, hand: [i for i in range(len(xy)) if _neighbours(xy, r, i, 0, 0.11, True)],
-    "band_beside": lambda xy, r, hand: [i for i in range(len(xy)) if _neighbours(xy, r, i, 1, 0.10, False)],
+    "nearest_hand": lambda xy, r, h, hand: [int(np.argmin(np.linalg.norm(xy - hand, axis=1)))],
+    "most_central": lambda xy, r, h, hand: [int(np.argmin(np.abs(xy[:, 1])))],
+    "nearest_robot": lambda xy, r, h, hand: [int(np.argmin(xy[:, 0]))],
+    "farthest_robot": lambda xy, r, h, hand: [int(np.argmax(xy[:, 0]))],
+    "lane_behind": lambda xy, r, h, hand: _lane_fronts(xy, r),
+    "band_beside": lambda xy, r, h, hand: [i for i in range(len(xy)) if _neighbours(xy, r, i, 1, 0.10, False)],
+    # a decoy much shorter or taller than the target would single it out to a policy that sees heights
+    "tallest_front": lambda xy, r, h, hand: _tallest_front(xy, r, h),
 }
 
 
@@ -61,6 +78,7 @@ def home_tcp_xy() -> np.ndarray:
 def episode_cues(spec, hand: np.ndarray) -> dict[str, float] | None:
     """Per rule, the chance it picks the target of one episode (uniform among its choices; a rule
     that chooses nothing falls back to a uniform guess). None: no target object, or it is alone."""
+    from seawave_sim.catalog import load_catalog
     from seawave_sim.footprints import footprint
 
     if spec.target is None or len(spec.scene.objects) < 2:
@@ -68,10 +86,11 @@ def episode_cues(spec, hand: np.ndarray) -> dict[str, float] | None:
     names = [o.name for o in spec.scene.objects]
     xy = np.array([[o.x, o.y] for o in spec.scene.objects])
     radii = [footprint(n).bounding_radius for n in names]
+    heights = [load_catalog().get(n).height for n in names]
     t = names.index(spec.target)
     out = {}
     for rule, f in RULES.items():
-        chosen = f(xy, radii, hand) or list(range(len(names)))
+        chosen = f(xy, radii, heights, hand) or list(range(len(names)))
         out[rule] = (t in chosen) / len(chosen)
     return out
 
