@@ -135,16 +135,15 @@ def pick_guard(entry: dict, skill: str, target_height: float, pool: list[str], r
     return None
 
 
-def _beside(d, rt: float, rj: float, along: int, reach: float) -> bool:
-    """d (the other object minus the target, in the table plane) lies in the target's lane
-    (along=0) or band (along=1), its footprint within `reach` of the target's."""
-    return abs(d[1 - along]) < 0.03 and 0 < abs(d[along]) - rt - rj < reach
-
-
-def _lane_guarded(skill: str, xy, radii, i: int) -> bool:
-    reach = LANE_GAP[skill][1] + 0.01
-    return any(j != i and xy[j][0] < xy[i][0] and _beside(xy[j] - xy[i], radii[i], radii[j], 0, reach)
-               for j in range(len(xy)))
+def has_neighbour(xy, radii, i: int, along: int, reach: float, behind_only: bool = False) -> bool:
+    """Another object lies in object i's lane (along=0, x) or band (along=1, y), its footprint
+    within `reach` of i's; with behind_only, on the robot's side of it (smaller x or y)."""
+    for j in range(len(xy)):
+        d = np.asarray(xy[j], dtype=float) - np.asarray(xy[i], dtype=float)
+        if (j != i and abs(d[1 - along]) < 0.03 and 0 < abs(d[along]) - radii[i] - radii[j] < reach
+                and (not behind_only or d[along] < 0)):
+            return True
+    return False
 
 
 def missing_guards(skill: str, xy, radii, t: int) -> list[str]:
@@ -154,14 +153,11 @@ def missing_guards(skill: str, xy, radii, t: int) -> list[str]:
     leave a target that a sweep reaches first, or the only object with a guard behind it."""
     if skill not in GUARDED:
         return []
-    xy = np.asarray(xy, dtype=float)
-    rt = radii[t]
-    beside = [_beside(xy[j] - xy[t], rt, radii[j], 1, 0.135 if skill == "knock_over" else ASIDE_GAP[1] + 0.01)
-              for j in range(len(xy)) if j != t]
     if skill == "push_aside":
-        return [] if any(beside) else ["side"]
-    need = {"lane": _lane_guarded(skill, xy, radii, t),
-            "decoy": any(_lane_guarded(skill, xy, radii, j) for j in range(len(xy)) if j != t)}
+        return [] if has_neighbour(xy, radii, t, 1, ASIDE_GAP[1] + 0.01) else ["side"]
+    lane = LANE_GAP[skill][1] + 0.01
+    need = {"lane": has_neighbour(xy, radii, t, 0, lane, behind_only=True),
+            "decoy": any(has_neighbour(xy, radii, j, 0, lane, behind_only=True) for j in range(len(xy)) if j != t)}
     if skill == "knock_over":
-        need["side"] = any(beside)
+        need["side"] = has_neighbour(xy, radii, t, 1, 0.135)
     return [k for k, ok in need.items() if not ok]

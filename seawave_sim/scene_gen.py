@@ -43,8 +43,8 @@ MIN_GAP = 0.04  # m between object footprints (real shapes at their yaws), so a 
 GUARD_Y = 0.32  # |y| a guard distractor may reach (it is only met, never grasped)
 ASIDE_Y = 0.18  # |y| of push_aside targets: room to push 10 cm either way and stay in view
 DOOR_X, DOOR_Y = (0.58, 0.66), (-0.12, 0.12)  # cabinet centre ranges (m, base frame)
-GUARD_REDRAWS = 12  # instructions drawn at most for a scene whose target has its guards
 DOOR_START_DEG = (30.0, 60.0)  # both door skills start ajar: the door's state does not tell which
+GUARD_REDRAWS = 12  # instructions drawn at most for a scene whose target has its guards
 
 
 def layout_version(levels, version: str = LAYOUT_VERSION) -> str:
@@ -244,7 +244,8 @@ def sample_episode(
     those objects; the layout is re-sampled and kept only if the resolver still finds exactly
     the target in it (else the instruction's own layout is used). A scene whose target lacks the
     guards its skill needs (guards.missing_guards: a level-4 description's own layout with no room
-    for them) is not used: another instruction is drawn, so a sweep cannot win it.
+    for them) is not used: another instruction is drawn, so a sweep cannot win it (after
+    GUARD_REDRAWS draws the last is kept; none of the protocol's episodes needs that many).
     """
     from seawave_sim.instructions.library import draw_instruction
     from seawave_sim.scene import SKILLS

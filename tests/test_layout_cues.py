@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from seawave_sim.benchmark import layout_cues as lc
+from seawave_sim.guards import has_neighbour
 from seawave_sim.skills.push import aside_direction
 
 SIMPLE = ("nearest_hand", "most_central", "nearest_robot", "farthest_robot")
@@ -61,7 +62,7 @@ def test_decoyed_scenes_hold_a_decoy_with_a_clear_path_and_its_own_guard():
         assert len(s.scene.objects) == 4
         xy = np.array([[o.x, o.y] for o in s.scene.objects])
         radii = [footprint(o.name).bounding_radius for o in s.scene.objects]
-        fronts = [i for i in range(4) if lc._neighbours(xy, radii, i, 0, 0.11, True)]
+        fronts = [i for i in range(4) if has_neighbour(xy, radii, i, 0, 0.11, behind_only=True)]
         assert 0 in fronts and len(fronts) == 2, s.scene  # the target and one decoy, each guarded
         for i in fronts:  # nothing in either one's path ahead
             assert not [j for j in range(4) if j != i and xy[j, 0] > xy[i, 0] - radii[i]

@@ -22,42 +22,32 @@ from functools import lru_cache
 
 import numpy as np
 
-# Rules that read only the layout: each gives the objects it would choose among (uniformly).
-# The first four are the simple ones; the next two read the guards' structure (seawave_sim/guards.py):
-# an object with another right behind it in its lane, or right beside it in its band; the last
-# adds the objects' heights (catalog) to the first of those.
-def _neighbours(xy, radii, i, along: int, reach: float, behind_only: bool) -> bool:
-    across = 1 - along
-    for j in range(len(xy)):
-        if j == i:
-            continue
-        d = xy[j] - xy[i]
-        if abs(d[across]) < 0.03 and 0 < abs(d[along]) - radii[i] - radii[j] < reach and (not behind_only or d[along] < 0):
-            return True
-    return False
+from seawave_sim.guards import HEIGHT_TIE, has_neighbour
 
 
 def _lane_fronts(xy, r) -> list[int]:
-    return [i for i in range(len(xy)) if _neighbours(xy, r, i, 0, 0.11, True)]
+    return [i for i in range(len(xy)) if has_neighbour(xy, r, i, 0, 0.11, behind_only=True)]
 
 
 def _tallest_front(xy, r, h) -> list[int]:
     """Among the objects with another right behind them, the tallest (all those within
     guards.HEIGHT_TIE of it tie: a centimetre is about a pixel at 96 px)."""
-    from seawave_sim.guards import HEIGHT_TIE
-
     fronts = _lane_fronts(xy, r)
     top = max((h[i] for i in fronts), default=None)
     return [i for i in fronts if h[i] >= top - HEIGHT_TIE]
 
 
+# Rules that read only the layout: each gives the objects it would choose among (uniformly).
+# The first four are the simple ones; the next two read the guards' structure (seawave_sim/guards.py):
+# an object with another right behind it in its lane, or right beside it in its band; the last
+# adds the objects' heights (catalog) to the first of those.
 RULES = {
     "nearest_hand": lambda xy, r, h, hand: [int(np.argmin(np.linalg.norm(xy - hand, axis=1)))],
     "most_central": lambda xy, r, h, hand: [int(np.argmin(np.abs(xy[:, 1])))],
     "nearest_robot": lambda xy, r, h, hand: [int(np.argmin(xy[:, 0]))],
     "farthest_robot": lambda xy, r, h, hand: [int(np.argmax(xy[:, 0]))],
     "lane_behind": lambda xy, r, h, hand: _lane_fronts(xy, r),
-    "band_beside": lambda xy, r, h, hand: [i for i in range(len(xy)) if _neighbours(xy, r, i, 1, 0.10, False)],
+    "band_beside": lambda xy, r, h, hand: [i for i in range(len(xy)) if has_neighbour(xy, r, i, 1, 0.10)],
     # a decoy much shorter or taller than the target would single it out to a policy that sees heights
     "tallest_front": lambda xy, r, h, hand: _tallest_front(xy, r, h),
 }
