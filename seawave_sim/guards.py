@@ -42,6 +42,8 @@ LANE_GAP = {"push_front": (0.075, 0.10), "knock_over": (0.08, 0.10)}  # behind: 
 # beside a push_aside target, on the pusher's side: room for the hand, and a shove the other way
 # drives the target into it (and sets it moving) before the target has gone 10 cm
 ASIDE_GAP = (0.07, 0.085)
+KNOCK_SIDE_GAP_MAX = 0.125  # m: knock_over's side guard at most this far from the target (sample_guard)
+GAP_SLACK = 0.01  # m: missing_guards accepts a guard this much beyond the farthest one sampled
 GUARDED = ("push_front", "push_aside", "knock_over")
 # A lane guard marks the object in front of it as the target, so these skills also get a decoy:
 # an object placed as their target would be (room ahead, another right behind it in its lane).
@@ -78,7 +80,7 @@ def sample_guard(kind: str, skill: str, rng: np.random.Generator, r: float, targ
         return np.array([tx + rng.uniform(-0.015, 0.015), ty - push_dir * (r_target + gap + r)])
     # knock_over, beside: far enough for the striking hand (+-9 cm about the strike line), near
     # enough that the toppled target lands on it
-    gap = rng.uniform(max(0.06, 0.115 - r_target), max(0.07, 0.125 - r_target))
+    gap = rng.uniform(max(0.06, 0.115 - r_target), max(0.07, KNOCK_SIDE_GAP_MAX - r_target))
     side = 1.0 if rng.random() < 0.5 else -1.0
     return np.array([tx + rng.uniform(-0.02, 0.02), ty + side * (r_target + gap + r)])
 
@@ -154,10 +156,10 @@ def missing_guards(skill: str, xy, radii, t: int) -> list[str]:
     if skill not in GUARDED:
         return []
     if skill == "push_aside":
-        return [] if has_neighbour(xy, radii, t, 1, ASIDE_GAP[1] + 0.01) else ["side"]
-    lane = LANE_GAP[skill][1] + 0.01
+        return [] if has_neighbour(xy, radii, t, 1, ASIDE_GAP[1] + GAP_SLACK) else ["side"]
+    lane = LANE_GAP[skill][1] + GAP_SLACK
     need = {"lane": has_neighbour(xy, radii, t, 0, lane, behind_only=True),
             "decoy": any(has_neighbour(xy, radii, j, 0, lane, behind_only=True) for j in range(len(xy)) if j != t)}
     if skill == "knock_over":
-        need["side"] = has_neighbour(xy, radii, t, 1, 0.135)
+        need["side"] = has_neighbour(xy, radii, t, 1, KNOCK_SIDE_GAP_MAX + GAP_SLACK)
     return [k for k, ok in need.items() if not ok]
