@@ -96,6 +96,11 @@ class SurferConfig(PreTrainedConfig):
             towers, recorded when they are first loaded and saved with checkpoints, so that loading
             a checkpoint builds the towers from it (the checkpoint's own weights then fill them)
             instead of fetching the pretrained weights again: checkpoints load offline. Leave None.
+        init_weights: None, or a .pt file of SurferModel weights (a state dict, or a dict holding one
+            under "state_dict", e.g. `scripts/probe_binding.py train --save`) that a new policy starts
+            from before training: every parameter whose name and shape match is loaded, the rest keep
+            their initialisation, and the counts are logged. Ignored when a checkpoint is loaded (its
+            own weights win). Not in the paper: "bind first, then act" (docs/EXPERIMENTS.md, series Y).
         n_scene_tokens: TokenLearner output tokens per frame (8 in the paper).
         dim_model/n_heads/n_layers/dim_feedforward/dropout/pre_norm: both decoders' size.
         state_hidden_dim: the state MLP is state_dim -> state_hidden_dim -> dim_model with tanh
@@ -178,6 +183,7 @@ class SurferConfig(PreTrainedConfig):
     state_hidden_dim: int = 128
     vision_tower_config: dict | None = None
     text_tower_config: dict | None = None
+    init_weights: str | None = None
 
     # World model.
     dim_model: int = 512

@@ -10,7 +10,9 @@ predicted and target tokens, averaged; masked where frame t+1 lies past the epis
 
 import copy
 import contextvars
+import logging
 from collections import deque
+from pathlib import Path
 
 import torch
 import torch.nn.functional as F  # noqa: N812
@@ -49,7 +51,12 @@ class SurferPolicy(PreTrainedPolicy):
         config.validate_features()
         self.config = config
         self.image_keys = list(config.image_features)
+        if config.init_weights is not None and not _LOADING_CHECKPOINT.get() and not Path(config.init_weights).is_file():
+            raise FileNotFoundError(f"`init_weights` {config.init_weights!r} is not a file: give a .pt file of "
+                                    "SurferModel weights (e.g. from `scripts/probe_binding.py train --save`)")
         self.model = SurferModel(config)
+        if config.init_weights is not None and not _LOADING_CHECKPOINT.get():
+            load_matching_weights(self.model, config.init_weights)
         self.reset()
 
     def get_optim_params(self) -> list[dict]:
@@ -180,6 +187,25 @@ class SurferPolicy(PreTrainedPolicy):
         """For visualisation: (predicted, actual) tokens of frame t+1 for a training-format batch."""
         self.eval()
         return self.model.scene_prediction(batch, self._training_images(batch))
+
+
+def load_matching_weights(model: nn.Module, path: str) -> dict[str, int]:
+    """Copy into `model` every tensor of the state dict at `path` whose name and shape match; the
+    rest keep their initialisation. Returns (and logs) the counts; none matching is an error."""
+    saved = torch.load(path, map_location="cpu", weights_only=True)
+    saved = saved.get("state_dict", saved)
+    own = model.state_dict()
+    match = {k: v for k, v in saved.items() if k in own and own[k].shape == v.shape}
+    if not match:
+        raise ValueError(f"`init_weights` {path!r} shares no parameter (name and shape) with this policy: was it "
+                         "saved from a model of this architecture? (`scripts/probe_binding.py train --save`)")
+    model.load_state_dict(match, strict=False)
+    counts = {"loaded": len(match), "kept_initial": len(own) - len(match),
+              "ignored": len(saved) - len(match)}
+    logging.info("init_weights %s: %d tensors loaded, %d of the policy's left as initialised, %d of the file's "
+                 "ignored (%s)", path, counts["loaded"], counts["kept_initial"], counts["ignored"],
+                 ", ".join(sorted(k for k in own if k not in match)[:8]) or "none")
+    return counts
 
 
 class SurferModel(nn.Module):

@@ -53,7 +53,7 @@ instead (its training scenes, rebuilt from their stored specs): small errors the
 the protocol say the head memorised its scenes. `--level=L` (2-4) reads level L's episodes, where
 other objects share the table: it also says whether the target estimate lies nearer the named
 object than every other object (a head that finds objects but not the named one answers a
-distractor or their midpoint).
+distractor or their midpoint), and how often a constant answer (these scenes' mean offset) does: the floor.
 """
 
 import re
@@ -479,9 +479,14 @@ def where(ckpt: str, skill: str, n: int, size: int, root: str | None = None, lev
         to_t = [100 * np.linalg.norm(g[0:2] - t[0:2]) for g, t, _ in crowded]
         to_o = [100 * min(np.linalg.norm(g[0:2] - x) for x in o) for g, _, o in crowded]
         gap_o = [100 * min(np.linalg.norm(t[0:2] - x) for x in o) for _, t, o in crowded]
+        # the floor: one constant answer (these scenes' mean target offset) is often nearest the target,
+        # because the layouts put targets where candidates stand
+        floor = sum(np.linalg.norm(mean[0:2] - t[0:2]) < min(np.linalg.norm(mean[0:2] - x) for x in o)
+                    for _, t, o in crowded)
         print(f"{skill} level {level}: target estimate {np.median(to_t):.1f} cm from the target, {np.median(to_o):.1f} cm "
               f"from the nearest other object (median; target to nearest other {np.median(gap_o):.1f} cm); nearer the "
-              f"target than every other object in {sum(a < b for a, b in zip(to_t, to_o))} of {len(crowded)}")
+              f"target than every other object in {sum(a < b for a, b in zip(to_t, to_o))} of {len(crowded)} "
+              f"(the mean offset, a constant guess: {floor})")
 
 
 def grads(ckpt: str, root: str) -> None:

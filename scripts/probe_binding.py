@@ -1,12 +1,13 @@
 """Can Surfer's image and text path learn which object the words name? (docs/EXPERIMENTS.md, series V)
 
-    OMP_NUM_THREADS=1 python scripts/probe_binding.py make OUT.npz --n=6000 [--split=train] [--seed=0]
-    OMP_NUM_THREADS=1 python scripts/probe_binding.py make OUT.npz --protocol --n=96
+    OMP_NUM_THREADS=1 python scripts/probe_binding.py make OUT.npz --n=6000 [--split=train] [--seed=0] [--camera=wrist]
+    OMP_NUM_THREADS=1 python scripts/probe_binding.py make OUT.npz --protocol --n=96 [--camera=wrist]
     OMP_NUM_THREADS=1 python scripts/probe_binding.py train TRAIN.npz TEST.npz --steps=3000 \\
-        [--policy.token_learner_text=true] [--policy.film_instruction=true] [--json=OUT.json]
+        [--policy.token_learner_text=true] [--policy.film_instruction=true] [--json=OUT.json] [--save=OUT.pt]
     OMP_NUM_THREADS=1 python scripts/probe_binding.py text [--n=3000] [--json=OUT.json]
 
-`make` renders scenes of levels 2-4 (skills with a target object) at reset, front camera, 96 px: the
+`make` renders scenes of levels 2-4 (skills with a target object) at reset (the ready pose), 96 px,
+from the front camera or, with `--camera=wrist`, the hand camera (the one the hand-only policies read): the
 frame, the instruction, where the instruction's objects are relative to the hand (the labels of
 `--policy.target_loss_weight`) and where every object is. No expert runs, so thousands of scenes
 take minutes. `--protocol` takes the first N protocol episodes of each level instead (test-split
@@ -18,6 +19,8 @@ TokenLearner, the instruction's projection, AP's cross-attention, the pooled fea
 the held-out scenes how far the estimate of the named object lies from it, against guessing the
 mean, and how often it lies nearer the named object than every other object (chance: 1/n).
 A policy at levels 2-4 cannot act on the named object if this path cannot say where it is.
+`--save=OUT.pt` keeps the trained SurferModel weights: `lerobot-train ... --policy.init_weights=OUT.pt`
+starts a policy of the same architecture from them (bind first, then act; docs/EXPERIMENTS.md, series Y).
 
 `text` asks the same of the words alone: can a linear map from the frozen text encoder's pooled
 embedding name the target object, on new train-split episodes and on test-split instructions?
@@ -65,7 +68,8 @@ def make(args) -> None:
     specs = [s for s in _specs(args) if s.target is not None]
     keep = {k: list(v) for k, v in np.load(partial, allow_pickle=True).items()} if partial.exists() else \
         {"image": [], "text": [], "label": [], "objects": [], "level": [], "skill": []}
-    env = SeaWaveEnv(level=2, image_size=IMAGE_SIZE)
+    wrist = args.camera == "wrist"
+    env = SeaWaveEnv(level=2, image_size=IMAGE_SIZE, wrist_camera=wrist, front_camera=not wrist)
     try:
         for i, spec in enumerate(tqdm(specs, desc="scenes", unit="scene", initial=len(keep["text"]))):
             if i < len(keep["text"]):
@@ -77,7 +81,7 @@ def make(args) -> None:
                 pos[j] = sim.object_pos(j)[:2]
             target_index = [o.name for o in spec.scene.objects].index(spec.target)
             pos[[0, target_index]] = pos[[target_index, 0]]  # the named object first
-            keep["image"].append(obs["pixels"]["front"])
+            keep["image"].append(obs["pixels"][args.camera])
             keep["text"].append(spec.instruction)
             keep["label"].append(frame_env_state(sim, spec.skill, env._target, env._reference))
             keep["objects"].append(pos)
@@ -87,7 +91,7 @@ def make(args) -> None:
                 np.savez(partial, **{k: np.array(v) for k, v in keep.items()})
     finally:
         env.close()
-    np.savez(out, **{k: np.array(v) for k, v in keep.items()})
+    np.savez(out, camera=np.array(args.camera), **{k: np.array(v) for k, v in keep.items()})
     partial.unlink(missing_ok=True)
     print(f"wrote {out}: {len(keep['text'])} scenes")
 
@@ -130,6 +134,7 @@ class Scenes:
         self.label = torch.from_numpy(d["label"]).float()
         self.objects = d["objects"]
         self.level, self.skill = d["level"], d["skill"]
+        self.camera = str(d["camera"]) if "camera" in d else "front"  # files made before --camera are front
 
     def __len__(self):
         return len(self.label)
@@ -195,6 +200,9 @@ def train(args, overrides: dict) -> None:
     cfg = _config(overrides)
     step = SurferTokenizerProcessorStep(tokenizer_name=cfg.text_model_name, max_length=cfg.tokenizer_max_length)
     tr, te = Scenes(args.train, step._tokenize_text), Scenes(args.test, step._tokenize_text)
+    if tr.camera != te.camera:
+        raise SystemExit(f"{args.train} holds the {tr.camera} camera and {args.test} the {te.camera} camera: "
+                         "make both with the same --camera")
     model = SurferModel(cfg)
     params = [p for n, p in model.named_parameters() if p.requires_grad and not n.startswith("text_encoder.")]
     opt = torch.optim.AdamW(params, lr=cfg.optimizer_lr, weight_decay=cfg.optimizer_weight_decay)
@@ -232,6 +240,11 @@ def train(args, overrides: dict) -> None:
     print(json.dumps({k: v for k, v in result.items() if k != "curve"}, indent=1))
     if args.json:
         Path(args.json).write_text(json.dumps(result, indent=1))
+    if args.save:
+        torch.save({"state_dict": model.state_dict(), "overrides": overrides, "camera": tr.camera,
+                    "steps": args.steps}, args.save)
+        print(f"wrote {args.save}: start a policy from it with --policy.init_weights={args.save} "
+              f"(and --policy.cameras='[\"{tr.camera}\"]' plus the overrides above)")
 
 
 def text_probe(args) -> None:
@@ -294,6 +307,7 @@ def main(argv=None) -> None:
     m.add_argument("--split", choices=("train", "test"), default="train")
     m.add_argument("--seed", type=int, default=0)
     m.add_argument("--protocol", action="store_true")
+    m.add_argument("--camera", choices=("front", "wrist"), default="front")
     t = sub.add_parser("train")
     t.add_argument("train")
     t.add_argument("test")
@@ -302,6 +316,7 @@ def main(argv=None) -> None:
     t.add_argument("--eval_every", type=int, default=500)
     t.add_argument("--seed", type=int, default=0)
     t.add_argument("--json", default=None)
+    t.add_argument("--save", default=None, help="write the trained SurferModel weights here (.pt)")
     x = sub.add_parser("text")
     x.add_argument("--n", type=int, default=3000, help="train-split instructions to fit on")
     x.add_argument("--n_test", type=int, default=600, help="episodes of each held-out set")
