@@ -6,6 +6,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from seawave_sim.datagen import ConfigError, GenerateConfig
@@ -213,6 +214,17 @@ def test_two_worker_processes_give_the_same_episodes(dataset, tmp_path):
     s = generate(small(tmp_path / "ds2", num_workers=2))
     assert s["episodes"] == 2
     assert [r["seed"] for r in episode_records(tmp_path / "ds2")] == [r["seed"] for r in episode_records(root)]
+    # and the same motions: one worker planned episode 1 after episode 0, the other planned it first
+    # (OMPL's seeds come from one process-wide generator, reseeded per plan from the episode's seed)
+    assert any(r["plan_stats"]["segments_planned"] for r in episode_records(root))
+    assert np.array_equal(_actions(tmp_path / "ds2"), _actions(root))
+
+
+def _actions(root) -> np.ndarray:
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    frames = LeRobotDataset("local/seawave_test", root=root).hf_dataset.with_format("numpy")
+    return np.asarray(frames["action"])
 
 
 def test_a_killed_worker_stops_the_run_with_a_resume_hint_and_the_rerun_resumes(tmp_path):

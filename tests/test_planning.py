@@ -79,6 +79,23 @@ def test_rrt_connect_goes_around_an_obstacle_and_gives_up_in_time():
     assert time.perf_counter() - t < 3.0
 
 
+def test_the_same_seed_plans_the_same_path_whatever_was_planned_before():
+    q0, q1 = robot.Q_HOME.copy(), robot.Q_HOME.copy()
+    q0[0], q1[0] = -1.0, 1.0
+
+    def valid(q):
+        return not (abs(q[0]) < 0.18 and q[1] < 0.58)
+
+    first = plan_joint_path(valid, q0, q1, seed=11)
+    for other in (12, 13):  # other plans in between move OMPL's process-wide seed generator
+        plan_joint_path(valid, q0, q1, seed=other)
+    again = plan_joint_path(valid, q0, q1, seed=11)
+    assert first is not None and np.array_equal(first, again)
+    # RRTConnect is random: another seed gives another path (over a few seeds, at least one differs)
+    others = [plan_joint_path(valid, q0, q1, seed=k) for k in (21, 22, 23)]
+    assert any(p.shape != first.shape or not np.array_equal(p, first) for p in others)
+
+
 def _rollout(env, expert, steps=100, tilts=None):
     """Actions and the last info; `tilts` collects the measured TCP's largest |roll|, |pitch| per step."""
     actions, info = [], {}

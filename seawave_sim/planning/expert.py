@@ -120,7 +120,8 @@ class PlannedExpert:
 
     def _plan_transit(self, q_now: np.ndarray, q_goal: np.ndarray) -> None:
         t = time.perf_counter()
-        joint_path = plan_joint_path(self.checker.valid, q_now, q_goal, time_budget=self.cfg.time_budget)
+        joint_path = plan_joint_path(self.checker.valid, q_now, q_goal, time_budget=self.cfg.time_budget,
+                                     seed=int(self.rng.integers(2**31 - 1)))  # the episode's seed decides the path
         self.stats["plan_s"] += time.perf_counter() - t
         self.stats["collision_checks"] = self.checker.checks
         if joint_path is None:
