@@ -51,12 +51,13 @@ class SurferPolicy(PreTrainedPolicy):
         config.validate_features()
         self.config = config
         self.image_keys = list(config.image_features)
-        if config.init_weights is not None and not _LOADING_CHECKPOINT.get() and not Path(config.init_weights).is_file():
-            raise FileNotFoundError(f"`init_weights` {config.init_weights!r} is not a file: give a .pt file of "
+        start = None if _LOADING_CHECKPOINT.get() else config.init_weights  # a checkpoint's own weights win
+        if start is not None and not Path(start).is_file():  # before the model is built
+            raise FileNotFoundError(f"`init_weights` {start!r} is not a file: give a .pt file of "
                                     "SurferModel weights (e.g. from `scripts/probe_binding.py train --save`)")
         self.model = SurferModel(config)
-        if config.init_weights is not None and not _LOADING_CHECKPOINT.get():
-            load_matching_weights(self.model, config.init_weights)
+        if start is not None:
+            load_matching_weights(self.model, start)
         self.reset()
 
     def get_optim_params(self) -> list[dict]:

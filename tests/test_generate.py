@@ -214,8 +214,8 @@ def test_two_worker_processes_give_the_same_episodes(dataset, tmp_path):
     s = generate(small(tmp_path / "ds2", num_workers=2))
     assert s["episodes"] == 2
     assert [r["seed"] for r in episode_records(tmp_path / "ds2")] == [r["seed"] for r in episode_records(root)]
-    # and the same motions: one worker planned episode 1 after episode 0, the other planned it first
-    # (OMPL's seeds come from one process-wide generator, reseeded per plan from the episode's seed)
+    # and the same motions, frame for frame (whether a plan depends on the plans before it in the same
+    # process is tested in test_planning.py: these two episodes' plans are easy enough to agree anyway)
     assert any(r["plan_stats"]["segments_planned"] for r in episode_records(root))
     assert np.array_equal(_actions(tmp_path / "ds2"), _actions(root))
 
