@@ -331,3 +331,43 @@ def test_a_multi_level_dataset_made_before_the_layout_change_is_not_resumed(tmp_
                 _state(root, work, small(root, levels=levels).identity())
         else:
             assert _state(root, work, small(root, levels=levels).identity()) == (set(), 0)
+
+
+def test_a_lagging_video_encoder_drops_no_frame(tmp_path, monkeypatch):
+    """LeRobot's streaming encoder drops a frame when its queue stays full for 0.1 s; on a busy
+    machine that happened about once in 3000 episodes and shifted the rest of that video by a frame.
+    An encoder that starts 2 s late must still get every frame, and its video must hold them all."""
+    from dataclasses import asdict
+
+    import av
+    from lerobot.datasets import video_utils
+
+    run = video_utils._CameraEncoderThread.run
+
+    def late(self):
+        time.sleep(2.0)  # meanwhile the episode's frames arrive: more than LeRobot's default queue of 30
+        run(self)
+
+    monkeypatch.setattr(video_utils._CameraEncoderThread, "run", late)
+    cfg = small(tmp_path / "unused", skills=["place"], image_size=32)  # about 40 steps
+    summary = generate_shard(asdict(cfg), [0], str(tmp_path / "work"))
+    shard = next((tmp_path / "work").glob("shard-*"))
+    length = sum(r["length"] for r in episode_records(shard))
+    assert summary["episodes"] == 1 and length > 30
+    (video,) = (shard / "videos").rglob("*.mp4")
+    with av.open(str(video)) as c:
+        assert c.streams.video[0].frames == length
+
+
+def test_a_video_missing_a_frame_is_refused(tmp_path, dataset):
+    import shutil
+
+    from seawave_sim.datagen.shards import check_video_frames
+
+    root, _ = dataset
+    frames = sum(r["length"] for r in episode_records(root))
+    check_video_frames(root, frames)  # the module's dataset is whole
+    copy = tmp_path / "ds"
+    shutil.copytree(root, copy)
+    with pytest.raises(RuntimeError, match="frames for"):
+        check_video_frames(copy, frames + 1)

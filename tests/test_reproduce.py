@@ -250,3 +250,36 @@ def test_a_checkpoint_run_reuses_the_builtins_blind_episodes_instead_of_rerunnin
     assert "merge: 0 episode records of blind copied" in capfd.readouterr().err
     assert (run / "episodes.jsonl").read_text().splitlines() == lines
     assert merge.main([str(builtins), "--policies=blind", "--"]) == 2  # no command: usage, an error
+
+
+def test_combine_merges_two_seawave_datasets_and_renumbers_their_records(tmp_path, capsys):
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    from seawave_sim.datagen.config import GenerateConfig
+    from seawave_sim.datagen.generate import generate
+    from seawave_sim.reproduce import combine
+
+    a, b, c, dst = (tmp_path / n for n in ("a", "b", "c", "ab"))
+    for root, skill, seed, wrist in ((a, "push_front", 0, False), (b, "pick", 1, False), (c, "pick", 1, True)):
+        generate(GenerateConfig(repo_id=f"local/{root.name}", root=str(root), num_episodes=2, skills=[skill],
+                                image_size=32, seed=seed, wrist_camera=wrist, progress=False).validate())
+    dst.mkdir()
+    (dst / "junk").write_text("an interrupted merge")  # removed, not refused
+    assert combine.main([str(dst), "local/ab", str(a), "local/a", str(b), "local/b"]) == 0
+    da, db, ab = (LeRobotDataset(f"local/{r.name}", root=r) for r in (a, b, dst))
+    assert ab.meta.total_episodes == 4 and ab.meta.total_frames == da.meta.total_frames + db.meta.total_frames
+    first_b = da.meta.total_frames  # b's first frame follows a's last, as itself
+    assert ab[first_b]["episode_index"] == 2 and ab[first_b]["task"] == db[0]["task"]
+    assert (ab[first_b]["observation.images.front"] - db[0]["observation.images.front"]).abs().max() < 1e-6
+    assert (ab[first_b]["action"] == db[0]["action"]).all()
+    records = [json.loads(line) for line in (dst / "meta/seawave_episodes.jsonl").read_text().splitlines()]
+    assert [r["episode_index"] for r in records] == [0, 1, 2, 3]
+    assert [r["skill"] for r in records] == ["push_front"] * 2 + ["pick"] * 2 and not (dst / "junk").exists()
+    # refused before any work: an odd argument list, a folder that is no dataset, the output as a source
+    assert combine.main([str(dst), "local/ab", str(a)]) == 2
+    assert combine.main([str(tmp_path / "x"), "x", str(a), "local/a", str(tmp_path / "nope"), "y"]) == 2
+    assert "nope is not a LeRobot dataset" in capsys.readouterr().err and not (tmp_path / "x").exists()
+    assert combine.main([str(a), "local/a", str(a), "local/a", str(b), "local/b"]) == 2
+    assert "also a source" in capsys.readouterr().err
+    # LeRobot's merge refuses sources whose features differ (c also records the hand camera)
+    assert combine.main([str(tmp_path / "ac"), "local/ac", str(a), "local/a", str(c), "local/c"]) != 0

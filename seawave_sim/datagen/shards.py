@@ -84,6 +84,10 @@ def generate_shard(cfg_dict: dict, slots: list[int], work_dir: str, events=None)
                                robot_type=ROBOT_TYPE, use_videos=True,
                                rgb_encoder=RGBEncoderConfig(vcodec=cfg.vcodec),
                                streaming_encoding=cfg.streaming_encoding,
+                               # LeRobot drops a frame (with a warning) when its encoder queue is full
+                               # for 0.1 s, which shifts every later frame of that video by one: a
+                               # queue that holds a whole episode never fills (it drains per episode)
+                               encoder_queue_maxsize=cfg.episode_length + 1,
                                encoder_threads=1 if cfg.num_workers > 1 else None)
     planner = PlannerConfig(time_budget=cfg.planner_time_budget, orientation_reference=cfg.expert_orientation)
     counts = empty_counts()
@@ -127,6 +131,7 @@ def generate_shard(cfg_dict: dict, slots: list[int], work_dir: str, events=None)
     t = time.perf_counter()
     if records:
         ds.finalize()
+        check_video_frames(tmp, sum(r["length"] for r in records))
     else:  # LeRobot cannot represent an empty dataset: keep only the bookkeeping
         del ds
         shutil.rmtree(tmp, ignore_errors=True)
@@ -146,6 +151,21 @@ def generate_shard(cfg_dict: dict, slots: list[int], work_dir: str, events=None)
             raise
         shutil.rmtree(tmp, ignore_errors=True)  # an orphaned worker of a killed run got there first
     return summary
+
+
+def check_video_frames(root: Path, frames: int) -> None:
+    """Every camera's videos hold exactly one frame per recorded step (read from the containers'
+    headers, no decoding): a missing frame would pair each later image with the wrong action."""
+    import av
+
+    cameras = sorted(p for p in (root / "videos").iterdir() if p.is_dir()) if (root / "videos").is_dir() else []
+    for cam in cameras:
+        n = 0
+        for f in sorted(cam.rglob("*.mp4")):
+            with av.open(str(f)) as c:
+                n += c.streams.video[0].frames
+        if n != frames:
+            raise RuntimeError(f"{cam.name}: the videos in {cam} hold {n} frames for {frames} recorded steps")
 
 
 def _quiet() -> None:
