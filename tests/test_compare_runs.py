@@ -1,0 +1,57 @@
+"""scripts/compare_runs.py: the paired comparison docs/EXPERIMENTS.md quotes between two benchmark runs."""
+
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
+
+import compare_runs  # noqa: E402
+
+from seawave_sim.reproduce.report import newcombe  # noqa: E402
+
+
+def _run(folder: Path, policy: str, outcomes: dict, size: int = 96, instruction=lambda k: f"pick thing {k[1]}"):
+    folder.mkdir()
+    with open(folder / "episodes.jsonl", "w") as f:
+        for (task, ep), ok in outcomes.items():
+            scene = {"camera": {"height": size, "width": size}, "objects": [{"name": f"Obj{ep}", "x": 0.1 * ep}]}
+            f.write(json.dumps({"policy": policy, "task": task, "episode": ep, "level": int(task[-1]),
+                                "instruction": instruction((task, ep)), "skill": "pick", "spec": {"scene": scene},
+                                "success": ok, "paper_success": True}) + "\n")
+    return folder
+
+
+def test_paired_interval_and_test_on_known_tables(tmp_path, capsys):
+    # A solves 30 of 40 level-1 episodes, B 10, always among A's: 20 discordant pairs, all A's
+    a = {("level_1", i): i < 30 for i in range(40)}
+    b = {("level_1", i): i < 10 for i in range(40)}
+    ra, rb = _run(tmp_path / "a", "A@1", a), _run(tmp_path / "b", "blind", b, size=32)  # the camera may differ
+    assert compare_runs.main([str(ra), str(rb)]) == 0
+    row = next(line for line in capsys.readouterr().out.splitlines() if line.startswith("| level_1"))
+    assert "30/40" in row and "10/40" in row and "| 20 / 0 |" in row and row.endswith("| 0.000 |")
+    d, lo, hi = compare_runs.paired_newcombe(10, 20, 0, 10)
+    assert d == pytest.approx(0.5) and 0 < lo < d < hi < 1
+    # the pairs' correlation narrows the interval against the unpaired one on the same counts
+    _, ulo, uhi = newcombe(30, 40, 10, 40)
+    assert hi - lo < uhi - ulo
+    # with no correlation to use (B solves nothing) the paired interval is the unpaired one
+    assert compare_runs.paired_newcombe(0, 12, 0, 28)[1:] == pytest.approx(newcombe(12, 40, 0, 40)[1:])
+    # identical runs: no difference, symmetric interval, p = 1
+    d, lo, hi = compare_runs.paired_newcombe(10, 0, 0, 30)
+    assert d == 0 and lo == pytest.approx(-hi) and compare_runs.mcnemar_exact(0, 0) == 1.0
+    assert compare_runs.mcnemar_exact(9, 2) == pytest.approx(0.0654, abs=1e-4)  # the notebook's Y1 vs blind, level 2
+
+
+def test_different_episodes_and_bad_options_are_refused(tmp_path, capsys):
+    a = {("level_1", i): True for i in range(4)}
+    ra = _run(tmp_path / "a", "A", a)
+    rb = _run(tmp_path / "b", "B", a, instruction=lambda k: "place thing")
+    assert compare_runs.main([str(ra), str(rb)]) == 2
+    assert "is not the same episode in both runs" in capsys.readouterr().err
+    assert compare_runs.main([str(ra), str(ra), "--rule=strict"]) == 2
+    assert "not one of ['clean', 'paper']" in capsys.readouterr().err
+    assert compare_runs.main([str(ra), str(tmp_path / "none")]) == 2
+    assert "no episodes.jsonl" in capsys.readouterr().err
