@@ -359,15 +359,27 @@ def test_a_lagging_video_encoder_drops_no_frame(tmp_path, monkeypatch):
         assert c.streams.video[0].frames == length
 
 
-def test_a_video_missing_a_frame_is_refused(tmp_path, dataset):
+def test_a_video_missing_a_frame_is_refused(tmp_path, dataset, capsys):
     import shutil
 
+    import pandas as pd
+
+    from seawave_sim.datagen import check_videos
     from seawave_sim.datagen.shards import check_video_frames
 
     root, _ = dataset
-    frames = sum(r["length"] for r in episode_records(root))
-    check_video_frames(root, frames)  # the module's dataset is whole
+    check_video_frames(root)  # the module's dataset is whole
+    assert check_videos.main([f"--root={root}"]) == 0
     copy = tmp_path / "ds"
     shutil.copytree(root, copy)
+    (part,) = (copy / "meta" / "episodes").rglob("*.parquet")
+    eps = pd.read_parquet(part)
+    eps.loc[eps["episode_index"] == 1, "length"] += 1  # the records now claim a step the video lacks
+    eps.to_parquet(part)
     with pytest.raises(RuntimeError, match="frames for"):
-        check_video_frames(copy, frames + 1)
+        check_video_frames(copy)
+    capsys.readouterr()
+    assert check_videos.main([f"--root={copy}"]) == 1
+    out = capsys.readouterr().out
+    assert "observation.images.front" in out and "(episodes 1-1)" in out
+    assert check_videos.main([f"--root={tmp_path / 'nothing'}"]) == 2

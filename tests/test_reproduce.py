@@ -281,5 +281,18 @@ def test_combine_merges_two_seawave_datasets_and_renumbers_their_records(tmp_pat
     assert "nope is not a LeRobot dataset" in capsys.readouterr().err and not (tmp_path / "x").exists()
     assert combine.main([str(a), "local/a", str(a), "local/a", str(b), "local/b"]) == 2
     assert "also a source" in capsys.readouterr().err
+    # a source whose video lost a frame (here: its records claim one step more than the video holds)
+    import shutil
+
+    import pandas as pd
+
+    bad = tmp_path / "bad"
+    shutil.copytree(b, bad)
+    (part,) = (bad / "meta" / "episodes").rglob("*.parquet")
+    eps = pd.read_parquet(part)
+    eps.loc[eps["episode_index"] == 0, "length"] += 1
+    eps.to_parquet(part)
+    assert combine.main([str(tmp_path / "x"), "x", str(a), "local/a", str(bad), "local/b"]) == 2
+    assert "lost frames" in capsys.readouterr().err
     # LeRobot's merge refuses sources whose features differ (c also records the hand camera)
     assert combine.main([str(tmp_path / "ac"), "local/ac", str(a), "local/a", str(c), "local/c"]) != 0

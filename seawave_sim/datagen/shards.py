@@ -131,7 +131,7 @@ def generate_shard(cfg_dict: dict, slots: list[int], work_dir: str, events=None)
     t = time.perf_counter()
     if records:
         ds.finalize()
-        check_video_frames(tmp, sum(r["length"] for r in records))
+        check_video_frames(tmp)
     else:  # LeRobot cannot represent an empty dataset: keep only the bookkeeping
         del ds
         shutil.rmtree(tmp, ignore_errors=True)
@@ -153,19 +153,14 @@ def generate_shard(cfg_dict: dict, slots: list[int], work_dir: str, events=None)
     return summary
 
 
-def check_video_frames(root: Path, frames: int) -> None:
+def check_video_frames(root: Path) -> None:
     """Every camera's videos hold exactly one frame per recorded step (read from the containers'
     headers, no decoding): a missing frame would pair each later image with the wrong action."""
-    import av
+    from seawave_sim.datagen.check_videos import video_faults
 
-    cameras = sorted(p for p in (root / "videos").iterdir() if p.is_dir()) if (root / "videos").is_dir() else []
-    for cam in cameras:
-        n = 0
-        for f in sorted(cam.rglob("*.mp4")):
-            with av.open(str(f)) as c:
-                n += c.streams.video[0].frames
-        if n != frames:
-            raise RuntimeError(f"{cam.name}: the videos in {cam} hold {n} frames for {frames} recorded steps")
+    faults = video_faults(root)
+    if faults:
+        raise RuntimeError("; ".join(f.describe() for f in faults))
 
 
 def _quiet() -> None:

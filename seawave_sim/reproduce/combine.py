@@ -9,6 +9,7 @@ not merge with a dataset that still holds the front camera, nor a labelled one w
 one), keeps the episodes in the order given and aggregates the statistics; our per-episode
 records (skill, scene spec, outcome) are concatenated after it, renumbered to the merged episode
 indices, so `env_state`, `replay` and the diagnostics read the result as any generated dataset.
+A source whose videos lost frames (`python -m seawave_sim.datagen.check_videos`) is refused.
 
 The sources' video and data files are kept as they are (`concatenate_*=false`): the merge is then
 a copy, not a re-encode. An interrupted merge is removed and made again.
@@ -22,6 +23,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+from seawave_sim.datagen.check_videos import video_faults
 from seawave_sim.datagen.shards import EPISODES_FILE, read_jsonl
 from seawave_sim.reproduce.jobs import stage_argv
 
@@ -41,6 +43,9 @@ def _check_source(root: Path) -> str | None:
     m = len(read_jsonl(root / "meta" / EPISODES_FILE))
     if n != m:
         return f"{root} holds {n} episodes but {m} records in meta/{EPISODES_FILE}"
+    faults = video_faults(root)
+    if faults:  # merged, they would pair images with the wrong actions in the result too
+        return f"{root} has videos that lost frames: " + "; ".join(f.describe() for f in faults)
     return None
 
 
