@@ -264,8 +264,12 @@ def test_combine_merges_two_seawave_datasets_and_renumbers_their_records(tmp_pat
         generate(GenerateConfig(repo_id=f"local/{root.name}", root=str(root), num_episodes=2, skills=[skill],
                                 image_size=32, seed=seed, wrist_camera=wrist, progress=False).validate())
     dst.mkdir()
-    (dst / "junk").write_text("an interrupted merge")  # removed, not refused
+    (dst / "junk").write_text("someone's folder")
+    assert combine.main([str(dst), "local/ab", str(a), "local/a", str(b), "local/b"]) == 2  # not ours: kept
+    assert "is not an interrupted merge" in capsys.readouterr().err and (dst / "junk").exists()
+    (tmp_path / ".ab.seawave-combine").touch()  # what a merge into ab leaves when interrupted: redone
     assert combine.main([str(dst), "local/ab", str(a), "local/a", str(b), "local/b"]) == 0
+    assert not (tmp_path / ".ab.seawave-combine").exists()
     da, db, ab = (LeRobotDataset(f"local/{r.name}", root=r) for r in (a, b, dst))
     assert ab.meta.total_episodes == 4 and ab.meta.total_frames == da.meta.total_frames + db.meta.total_frames
     first_b = da.meta.total_frames  # b's first frame follows a's last, as itself

@@ -12,7 +12,8 @@ indices, so `env_state`, `replay` and the diagnostics read the result as any gen
 A source whose videos lost frames (`python -m seawave_sim.datagen.check_videos`) is refused.
 
 The sources' video and data files are kept as they are (`concatenate_*=false`): the merge is then
-a copy, not a re-encode. An interrupted merge is removed and made again.
+a copy, not a re-encode. An interrupted merge is removed and made again; any other existing
+output folder is refused.
 """
 
 from __future__ import annotations
@@ -63,8 +64,15 @@ def main(argv: list[str] | None = None) -> int:
         if why:
             print(f"combine: {why}", file=sys.stderr)
             return 2
-    if dst.exists():  # an interrupted merge: the tool refuses an existing folder
+    marker = dst.parent / f".{dst.name}.seawave-combine"  # there while a merge into dst runs
+    if dst.exists() and not marker.exists():
+        print(f"combine: {dst} exists and is not an interrupted merge: remove it or choose another folder",
+              file=sys.stderr)
+        return 2
+    if dst.exists():  # an interrupted merge: LeRobot's tool refuses an existing folder
         shutil.rmtree(dst)
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    marker.touch()
     tool = Path(sys.executable).with_name("lerobot-edit-dataset")
     cmd = [str(tool), f"--new_repo_id={dst_id}", f"--new_root={dst}", "--operation.type=merge",
            f"--operation.repo_ids={json.dumps([s for _, s in sources])}",
@@ -83,6 +91,7 @@ def main(argv: list[str] | None = None) -> int:
     tmp = dst / "meta" / f".{EPISODES_FILE}.tmp"
     tmp.write_text("".join(json.dumps(r) + "\n" for r in records))
     tmp.replace(dst / "meta" / EPISODES_FILE)
+    marker.unlink()
     return 0
 
 
