@@ -28,7 +28,7 @@ $(DECODER): $(STAMP)
 	@touch $@
 
 test: $(STAMP) $(DECODER)
-	$(PY) -m pytest -n 2 --timeout=900 --durations=20 tests
+	$(PY) -m pytest -n 2 --dist loadgroup --timeout=900 --durations=20 tests
 
 demo: $(STAMP) $(DECODER)
 	$(PY) -m seawave_sim.demo

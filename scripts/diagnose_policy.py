@@ -59,11 +59,15 @@ distractor or their midpoint), and how often a constant answer (these scenes' me
 import re
 import sys
 
-import gymnasium as gym
-import numpy as np
-import torch
+if __name__ == "__main__" and sys.argv[1:2] in (["--help"], ["-h"]):  # answered before torch and LeRobot load
+    print(__doc__)
+    sys.exit(0)
 
-from seawave_sim.threads import configure_threads
+import gymnasium as gym  # noqa: E402
+import numpy as np  # noqa: E402
+import torch  # noqa: E402
+
+from seawave_sim.threads import configure_threads  # noqa: E402
 
 configure_threads()
 
@@ -103,7 +107,10 @@ def _wrist(ckpt: str) -> bool:
 
 
 def consistency(ckpt: str, root: str, ep: int) -> None:
-    spec = EpisodeSpec.from_dict(episode_records(root)[ep]["spec"])
+    from seawave_sim.datagen.expert_noise import executed_actions
+
+    record = episode_records(root)[ep]
+    spec = EpisodeSpec.from_dict(record["spec"])
     size = spec.scene.camera.width
     wrist = _wrist(ckpt)
     lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task=f"level_{spec.level}", image_size=size, wrist_camera=wrist), None)
@@ -127,6 +134,7 @@ def consistency(ckpt: str, root: str, ep: int) -> None:
     env = SeaWaveEnv(level=spec.level, skills=[spec.skill], image_size=size, episode_length=n, variant=spec.variant,
                      wrist_camera=wrist)
     obs, _ = env.reset(options={"episode_spec": spec})
+    executed = executed_actions(record, np.array(demo))  # the demo's pushes, if it was generated with any
     policy.reset()
     from_env = []
     for i in range(n):
@@ -138,7 +146,7 @@ def consistency(ckpt: str, root: str, ep: int) -> None:
             print(f"first image, env vs dataset: mean |diff| {float(diff):.4f} (video compression)")
         with torch.inference_mode():
             from_env.append(post(policy.select_action(pre(o))).squeeze(0).numpy())
-        obs, *_ = env.step(demo[i])
+        obs, *_ = env.step(executed[i])
     env.close()
     from_dataset, from_env, demo = map(np.array, (from_dataset, from_env, demo))
     print("mean |dataset path - env path| per dim", np.abs(from_dataset - from_env).mean(0).round(4))
@@ -512,9 +520,6 @@ def grads(ckpt: str, root: str) -> None:
 
 
 if __name__ == "__main__":
-    if "--help" in sys.argv[1:2] or "-h" in sys.argv[1:2]:
-        print(__doc__)
-        sys.exit(0)
     if len(sys.argv) < 2 or sys.argv[1] not in ("consistency", "reach", "stages", "fit", "direction", "roles",
                                                  "gripper", "grads", "where"):
         sys.exit(__doc__)

@@ -289,3 +289,17 @@ def test_bench_policy_overrides_are_decoded_as_lerobot_train_decodes_them():
     assert not cfg.use_scene_prediction
     with pytest.raises(SystemExit, match="dim_model=abc"):
         bench_policy.parse_overrides(["dim_model=abc"])
+
+
+@pytest.mark.parametrize("argv", [
+    ["-c", "import sys; from seawave_sim.benchmark.entry import main; rc = main(['--help']); "
+           "assert rc == 0 and 'torch' not in sys.modules, sorted(m for m in sys.modules if 'torch' in m)[:3]"],
+    ["-c", "import runpy, sys; sys.argv = ['diagnose_policy.py', '--help']\n"
+           "try:\n    runpy.run_path('scripts/diagnose_policy.py', run_name='__main__')\n"
+           "except SystemExit as e:\n    assert e.code == 0 and 'torch' not in sys.modules"],
+])
+def test_help_answers_before_torch_loads(argv):
+    """`--help` of the commands whose work needs torch and LeRobot (8-18 s to import here)."""
+    p = subprocess.run([sys.executable, *argv], cwd=REPO, capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr[-2000:]
+    assert "--protocol_seed" in p.stdout or "Why a trained checkpoint fails" in p.stdout

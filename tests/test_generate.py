@@ -165,6 +165,7 @@ def test_unpacked_files_keep_one_per_shard_and_read_as_packed_ones(tmp_path):
     ("--repo_id=noslash", "--repo_id must look like"),
     ("--backend=ray", "needs Ray"),
     ("--expert_orientation=target", "--expert_orientation must be one of ['measured', 'commanded']"),
+    ("--expert_noise=0.2", "--expert_noise must be in [0, 0.05] m per control step"),
 ])
 def test_invalid_flags_fail_before_any_work(tmp_path, flag, msg):
     from seawave_sim.datagen.cli import main

@@ -101,9 +101,15 @@ def help_argv(words: list[str]) -> list[str] | None:
     return [prog, "--help"]
 
 
+# one answer per argv for the whole process: the doc-block and inline tests ask many of the same
+# programs (lerobot-train's --help alone takes 7 s), and share an xdist worker (HELP_GROUP)
+HELP_CACHE: dict[tuple, tuple[str, str]] = {}
+HELP_GROUP = pytest.mark.xdist_group("readme_help")  # needs `--dist loadgroup` (the Makefile's)
+
+
 class HelpChecker:
     def __init__(self, work: Path, env: dict):
-        self.work, self.env, self.cache = work, env, {}
+        self.work, self.env, self.cache = work, env, HELP_CACHE
 
     def __call__(self, words: list[str], where: str) -> tuple[str, str]:
         """('' or why it failed, the help text)."""
@@ -220,6 +226,7 @@ def test_marker_grammar_and_command_scanner(tmp_path):
     assert help_argv(["make", "demo"]) == ["make", "-n", "demo"]
 
 
+@HELP_GROUP
 def test_doc_blocks_run(tmp_path):
     """Every block, in order, sharing one folder: the README's own chain (generate -> replay /
     viz -> train -> evaluate) included. Fails listing every broken block."""
@@ -275,6 +282,7 @@ def _is_ours(text: str) -> bool:
     return prog.startswith(("seawave-", "lerobot-"))
 
 
+@HELP_GROUP
 def test_inline_commands_answer_help(tmp_path):
     found = inline_commands()
     assert any("seawave-contact-sheet" in t for _, t in found)

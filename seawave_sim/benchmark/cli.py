@@ -21,46 +21,19 @@ import os
 import sys
 import time
 from collections import Counter
-from dataclasses import asdict, dataclass
+from dataclasses import asdict
 from pathlib import Path
 
 import draccus
 
 from seawave_sim.benchmark import policies as pol
 from seawave_sim.benchmark import protocol as proto
+from seawave_sim.benchmark.config import DEFAULT_TASKS, BenchmarkConfig  # noqa: F401  (re-exported)
 from seawave_sim.benchmark.report import bar_chart, build_results, markdown
 from seawave_sim.benchmark.runner import EpisodePool, run_task
 from seawave_sim.ray_cluster import RAY_MISSING, ray_installed
 from seawave_sim.scene import SKILLS, SpecError, check_choice
 from seawave_sim.threads import configure_threads
-
-DEFAULT_TASKS = ["all_levels", "unseen_background", "changing_lights", "distractors"]
-
-
-@dataclass
-class BenchmarkConfig:
-    policies: list[str] | None = None  # expert | blind | blind:<program> | random | checkpoint folder; default [expert, blind, random]
-    floor: bool = True  # add the blind floor when --policies lacks it
-    tasks: list[str] | None = None  # default: the whole protocol (or the tasks in --episode_specs)
-    n_episodes: int | None = None  # per task; default: the paper's 95 per level, 120 per scenario
-    output_dir: str = "outputs/seawave_benchmark"
-    protocol_seed: int = proto.PROTOCOL_SEED
-    batch_size: int = 2  # sub-envs per vector env (one per core is the sweet spot on CPU)
-    use_async_envs: bool = True  # LeRobot's choice: AsyncVectorEnv when batch_size > 1
-    image_size: int = 224
-    wrist_camera: bool | None = None  # render the hand camera; default: when a checkpoint reads observation.images.wrist
-    front_camera: bool | None = None  # render the front camera; default: when a checkpoint reads observation.images.front
-    episode_length: int = 100
-    skills: list[str] | None = None
-    object_set: str = "paper_train"
-    episode_specs: str | None = None  # JSONL of episode specs to run instead of generated ones
-    instructions: str | None = None  # instruction library JSONL (default: the shipped one); test split
-    device: str | None = None  # checkpoint policies; default: the checkpoint's own
-    chart: bool = True
-    backend: str = "local"  # local | ray: one Ray task per episode (pip install .[distributed])
-    ray_address: str | None = None  # join a running cluster ("auto", "host:6379"); default: start one, batch_size CPUs
-    ray_gpus_per_task: float = 0.0  # GPUs each Ray task holds (checkpoint policies on GPU nodes), e.g. 0.25
-
 
 def _argv(argv: list[str]) -> list[str]:
     """Fold LeRobot-style `--policy.path=X` (repeatable) into --policies."""

@@ -6,7 +6,7 @@ import re
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-from seawave_sim.control import ORIENTATION_REFERENCES
+from seawave_sim.control import MAX_DPOS, ORIENTATION_REFERENCES
 from seawave_sim.scene import LEVELS, SKILLS, VARIANTS, SpecError
 from seawave_sim.ray_cluster import RAY_MISSING, ray_installed
 from seawave_sim.sim import CONTROL_HZ
@@ -15,7 +15,8 @@ BACKENDS = ("local", "ray")
 VCODECS = ("libsvtav1", "h264", "hevc", "libaom-av1")
 # settings that determine the episodes; a resumed run must use the same ones
 IDENTITY_KEYS = ("repo_id", "levels", "skills", "variant", "object_set", "image_size", "fps", "seed",
-                 "episode_length", "max_attempts", "vcodec", "wrist_camera", "expert_orientation")
+                 "episode_length", "max_attempts", "vcodec", "wrist_camera", "expert_orientation",
+                 "expert_noise")
 
 
 class ConfigError(ValueError):
@@ -43,6 +44,9 @@ class GenerateConfig:
     planner_time_budget: float = 1.0  # s of RRTConnect per transit segment
     # measured | commanded: what the expert's rotation commands are measured from (PlannerConfig)
     expert_orientation: str = "measured"
+    # m per control step: push the executed actions off the expert's path for a few steps and record
+    # the expert's clean corrections (expert_noise.py); 0 records the clean expert
+    expert_noise: float = 0.0
     vcodec: str = "libsvtav1"  # LeRobot's default; all listed codecs are in PyAV's wheels
     streaming_encoding: bool = True  # LeRobot encodes frames as they are added (no PNG round trip)
     # false: the final merge keeps each shard's mp4 and parquet files as they are (linear in the
@@ -102,6 +106,8 @@ class GenerateConfig:
         need(0 < self.planner_time_budget <= 60, f"--planner_time_budget must be in (0, 60] s, got {self.planner_time_budget}")
         need(self.expert_orientation in ORIENTATION_REFERENCES,
              f"--expert_orientation must be one of {list(ORIENTATION_REFERENCES)}, got {self.expert_orientation!r}")
+        need(0 <= self.expert_noise <= MAX_DPOS,
+             f"--expert_noise must be in [0, {MAX_DPOS}] m per control step (the action limit), got {self.expert_noise}")
         need(self.vcodec in VCODECS, f"--vcodec must be one of {list(VCODECS)}, got {self.vcodec!r}")
         need(self.backend in BACKENDS, f"--backend must be one of {list(BACKENDS)}, got {self.backend!r}")
         root = self.root_path

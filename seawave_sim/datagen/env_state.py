@@ -29,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
+from seawave_sim.datagen.expert_noise import executed_actions
 from seawave_sim.datagen.shards import EPISODES_FILE, read_jsonl
 
 ENV_STATE_KEY = "observation.environment_state"
@@ -56,7 +57,8 @@ def frame_env_state(sim, skill: str, target: int | None, reference: int | None) 
 
 
 def replay_env_state(spec_dict: dict, actions: np.ndarray, states: np.ndarray) -> np.ndarray:
-    """(T, 8) labels for one episode: frame t is measured before action t, as observation t was.
+    """(T, 8) labels for one episode (`actions` as executed: expert_noise.executed_actions): frame t
+    is measured before action t, as observation t was.
     The env rebuilds and steps the episode exactly as in generation, with no camera rendered."""
     from seawave_sim.env import SeaWaveEnv
     from seawave_sim.scene import EpisodeSpec
@@ -134,7 +136,7 @@ def add_environment_state(root: str | Path, force: bool = False) -> dict:
         try:
             for n, e in enumerate(todo):
                 acts, states = frames[e]
-                done[e] = replay_env_state(records[e]["spec"], acts, states)
+                done[e] = replay_env_state(records[e]["spec"], executed_actions(records[e], acts), states)
                 bar.update()
                 if (n + 1) % 200 == 0:
                     save_partial()

@@ -8,6 +8,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from seawave_sim.datagen.expert_noise import ExpertNoise
 from seawave_sim.env import SeaWaveEnv
 from seawave_sim.planning import PlannedExpert, PlannerConfig, PlanningFailed
 from seawave_sim.scene import Camera, EpisodeSpec, SpecError
@@ -82,9 +83,10 @@ def make_spec(cfg, slot: int, attempt: int) -> tuple[EpisodeSpec, int]:
 
 def run_attempt(spec: EpisodeSpec, seed: int, image_size: int, episode_length: int,
                 planner: PlannerConfig | None = None, record: bool = True, scripted: bool = False,
-                wrist_camera: bool = False) -> Attempt:
+                wrist_camera: bool = False, noise: ExpertNoise | None = None) -> Attempt:
     """Roll the planned expert out in SeaWaveEnv; frames are (observation_t, action_t) until the
-    step on which the success predicate first holds (the env terminates there)."""
+    step on which the success predicate first holds (the env terminates there). With `noise`, the
+    env is stepped with action_t plus a push (expert_noise.py) and action_t is what is recorded."""
     env = SeaWaveEnv(level=spec.level, skills=[spec.skill], image_size=image_size,
                      episode_length=episode_length, variant=spec.variant, wrist_camera=wrist_camera)
     out = Attempt(spec=spec, seed=seed)
@@ -108,13 +110,14 @@ def run_attempt(spec: EpisodeSpec, seed: int, image_size: int, episode_length: i
         # scripted=True: the skill's plain waypoint expert, the baseline the planner is compared to
         expert = env.scripted_expert() if scripted else PlannedExpert(env.sim, plan, env.target_index, planner, seed=seed)
         info = {"is_success": False}
-        for _ in range(episode_length):
+        pushes = (noise or ExpertNoise()).pushes(seed, episode_length)
+        for t in range(episode_length):
             action = expert.act()
             if record:
                 out.images.append(dict(obs["pixels"]))
                 out.states.append(obs["agent_pos"].copy())
                 out.actions.append(action)
-            obs, _, terminated, truncated, info = env.step(action)
+            obs, _, terminated, truncated, info = env.step(action + pushes[t])
             if terminated or truncated:
                 break
         out.success = bool(info["is_success"])  # clean success: the paper's condition and nothing else disturbed

@@ -45,7 +45,7 @@ class Progress:
         self.bar.close()
 
 
-LEGACY_IDENTITY = {"wrist_camera": False, "expert_orientation": "measured"}
+LEGACY_IDENTITY = {"wrist_camera": False, "expert_orientation": "measured", "expert_noise": 0.0}
 
 
 def _state(root: Path, work: Path, identity: dict):

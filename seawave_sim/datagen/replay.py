@@ -54,11 +54,14 @@ def replay_episode(root: str | Path, episode_index: int, repo_id: str | None = N
     if not 0 <= episode_index < len(records):
         raise ValueError(f"episode {episode_index} is not in {root} (it holds episodes 0..{len(records) - 1})")
     rec = records[episode_index]
+    from seawave_sim.datagen.expert_noise import executed_actions
+
     assert rec["episode_index"] == episode_index
     ds = LeRobotDataset(repo_id or "local/replay", root=root, episodes=[episode_index])
     frames = ds.hf_dataset.with_format("numpy")
     keep = np.asarray(frames["episode_index"]) == episode_index  # Column objects do not broadcast
-    actions = np.asarray(frames["action"])[keep]
+    # the actions the env was stepped with: the recorded ones plus the expert's pushes, if any
+    actions = executed_actions(rec, np.asarray(frames["action"])[keep])
     states = np.asarray(frames["observation.state"])[keep]
     recorded = _decoded_frames(ds, episode_index) if compare_images else None
     spec = EpisodeSpec.from_dict(rec["spec"])

@@ -16,6 +16,7 @@ import time
 from collections import defaultdict
 from pathlib import Path
 
+from seawave_sim.datagen.expert_noise import ExpertNoise
 from seawave_sim.datagen.episode import (
     features,
     make_spec,
@@ -90,6 +91,7 @@ def generate_shard(cfg_dict: dict, slots: list[int], work_dir: str, events=None)
                                encoder_queue_maxsize=cfg.episode_length + 1,
                                encoder_threads=1 if cfg.num_workers > 1 else None)
     planner = PlannerConfig(time_budget=cfg.planner_time_budget, orientation_reference=cfg.expert_orientation)
+    noise = ExpertNoise(cfg.expert_noise)
     counts = empty_counts()
     combos = valid_combos(tuple(cfg.levels), tuple(cfg.skills), cfg.variant, cfg.object_set)
     records, skipped = [], []
@@ -101,7 +103,8 @@ def generate_shard(cfg_dict: dict, slots: list[int], work_dir: str, events=None)
             except SpecError:  # this seed's scene could not be laid out: try the next one
                 counts["failures"][slot_task(slot, combos)[1]]["scene"] += 1
                 continue
-            a = run_attempt(spec, seed, cfg.image_size, cfg.episode_length, planner, wrist_camera=cfg.wrist_camera)
+            a = run_attempt(spec, seed, cfg.image_size, cfg.episode_length, planner, wrist_camera=cfg.wrist_camera,
+                            noise=noise)
             counts["attempts"][spec.skill] += 1
             for k, v in a.timing.items():
                 counts["timing"][k] += v
@@ -121,7 +124,8 @@ def generate_shard(cfg_dict: dict, slots: list[int], work_dir: str, events=None)
                             "level": spec.level, "skill": spec.skill, "target": spec.target,
                             "reference": spec.reference, "instruction": a.task,
                             "instruction_id": spec.instruction_id, "variant": spec.variant,
-                            "length": len(a.actions), "plan_stats": a.plan_stats, "spec": spec.to_dict()})
+                            "length": len(a.actions), "plan_stats": a.plan_stats, "spec": spec.to_dict(),
+                            **({"expert_noise": noise.to_record()} if noise.enabled else {})})
             if events:
                 events("kept", spec.skill, "")
             kept = True
