@@ -207,7 +207,7 @@ def _flag_kw(flag):
 
     parsed = draccus.parse(config_class=GenerateConfig, args=[flag])
     return {k: getattr(parsed, k) for k in ("skills", "levels", "fps", "num_episodes", "repo_id", "backend",
-                                             "expert_orientation")}
+                                             "expert_orientation", "expert_noise")}
 
 
 def test_two_worker_processes_give_the_same_episodes(dataset, tmp_path):
