@@ -15,11 +15,11 @@ import hashlib
 import json
 import math
 
+from seawave_sim.benchmark.config import PROTOCOL_SEED  # noqa: F401  (defined where --help can read it)
 from seawave_sim.lerobot_env import LEVEL_TASKS, TASKS, VARIANT_TASKS
 from seawave_sim.scene import Camera, EpisodeSpec, SpecError
 from seawave_sim.scene_gen import complete_episode, load_default_library, sample_episode
 
-from seawave_sim.benchmark.config import PROTOCOL_SEED  # noqa: E402,F401  (defined where --help can read it)
 # Table "RM_eval": 95 episodes per level; Table "robustness": 120 per scenario, 40 per level 2-4.
 PAPER_EPISODES = {**{t: 95 for t in LEVEL_TASKS}, **{t: 120 for t in VARIANT_TASKS}}
 VARIANT_LEVELS = (2, 3, 4)

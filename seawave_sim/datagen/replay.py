@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
+from seawave_sim.datagen.expert_noise import executed_actions
 from seawave_sim.datagen.shards import EPISODES_FILE, read_jsonl
 
 IMAGE_KEY = "observation.images.front"
@@ -54,8 +55,6 @@ def replay_episode(root: str | Path, episode_index: int, repo_id: str | None = N
     if not 0 <= episode_index < len(records):
         raise ValueError(f"episode {episode_index} is not in {root} (it holds episodes 0..{len(records) - 1})")
     rec = records[episode_index]
-    from seawave_sim.datagen.expert_noise import executed_actions
-
     assert rec["episode_index"] == episode_index
     ds = LeRobotDataset(repo_id or "local/replay", root=root, episodes=[episode_index])
     frames = ds.hf_dataset.with_format("numpy")
