@@ -74,3 +74,15 @@ def test_probe_binding_counts_an_estimate_as_binding_only_when_nearest_the_named
         assert "dim_model" in str(e)
     else:
         raise AssertionError("a negative dim_model was accepted")
+
+
+def test_servo_summary_bins_steps_by_the_true_distance_and_reports_medians():
+    import numpy as np
+
+    import diagnose_servo
+
+    rows = np.array([[1.0, 0.5, 0.2, 0.1], [2.0, 1.5, 0.4, 0.3], [7.0, 7.0, 1.0, 0.1], [50.0, 5.0, 1.0, 4.0]])
+    lines = diagnose_servo.summary(rows)
+    assert lines[0].startswith("true x-y 0-3 cm: 2 steps, head x-y error 1.0 cm, z error 0.3 cm, |action x-y| 0.2")
+    assert lines[1].startswith("true x-y 6-10 cm: 1 steps, head x-y error 7.0 cm")
+    assert lines[2].startswith("true x-y 20-100 cm: 1 steps") and len(lines) == 3  # empty bins are left out
