@@ -134,6 +134,10 @@ class SurferConfig(PreTrainedConfig):
             least this far (metres) from the hand. 0 counts every frame; 0.1 leaves out the frames where
             the object is held (its origin sits 1-8 cm from the TCP), whose offset the gripper state
             already tells and which otherwise outnumber the approach frames that need the image (series N).
+        target_head_input: what that loss's head reads. "pooled" (the AP module's pooled output,
+            which also sees the arm's state) or "image" (the current frame's image tokens alone,
+            flattened): a head that cannot see the state cannot answer "the hand is low, so the
+            object is under it" and must find the object in the image (series E).
         fusion: "cross_attention" (paper) or "concat" (ablation: all modalities in one encoder).
         use_scene_prediction: False is the "no scene prediction" ablation.
         scene_condition: "action" (paper: SP conditioned on A'(t+1)) or "instruction" (ablation).
@@ -207,6 +211,7 @@ class SurferConfig(PreTrainedConfig):
     action_bin_limit: float = 3.0
     target_loss_weight: float = 0.0
     target_loss_min_distance: float = 0.0
+    target_head_input: str = "pooled"
 
     # Scene prediction.
     use_scene_prediction: bool = True
@@ -285,6 +290,8 @@ class SurferConfig(PreTrainedConfig):
             raise ValueError(f"`state_mask_dims` must be distinct state indices >= 0, got {list(self.state_mask_dims)}.")
         if self.target_loss_weight < 0:
             raise ValueError(f"`target_loss_weight` must be >= 0, got {self.target_loss_weight}.")
+        if self.target_head_input not in ("pooled", "image"):
+            raise ValueError(f"`target_head_input` must be one of 'pooled', 'image', got {self.target_head_input!r}.")
         if not 0 <= self.target_loss_min_distance < 1:
             raise ValueError(f"`target_loss_min_distance` is in metres, in [0, 1), got {self.target_loss_min_distance}.")
         if self.state_noise_std < 0:

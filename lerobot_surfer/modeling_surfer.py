@@ -249,7 +249,8 @@ class SurferModel(nn.Module):
         action_dim = config.action_feature.shape[0]
         self.action_predictor = ActionPredictor(config, action_dim)
         if config.target_loss_weight > 0:  # auxiliary: where the instruction's objects are (training only)
-            self.target_head = nn.Sequential(nn.LayerNorm(d), nn.Linear(d, d), nn.GELU(), nn.Linear(d, 6))
+            head_in = d if config.target_head_input == "pooled" else self.tokens_per_frame * d
+            self.target_head = nn.Sequential(nn.LayerNorm(head_in), nn.Linear(head_in, d), nn.GELU(), nn.Linear(d, 6))
 
         if config.use_scene_prediction:
             cond_dim = d if config.scene_condition == "instruction" else action_dim * self.action_head.n_bins
@@ -384,7 +385,7 @@ class SurferModel(nn.Module):
         act = (per_step * valid_steps).sum(1) / valid_steps.sum(1).clamp_min(1.0)
         info = {"loss_act": act.mean().item()}
         if self.config.target_loss_weight > 0:
-            target_loss = self.target_loss(pooled, batch)
+            target_loss = self.target_loss(self.target_estimate(frames, pooled), batch)
             info["loss_target"] = target_loss.mean().item()
             act = act + self.config.target_loss_weight * target_loss
         if not self.config.use_scene_prediction:
@@ -403,7 +404,14 @@ class SurferModel(nn.Module):
         info["scene_valid_frac"] = valid.mean().item()
         return act, scene, info
 
-    def target_loss(self, pooled: Tensor, batch: dict[str, Tensor]) -> Tensor:
+    def target_estimate(self, frames: Tensor, pooled: Tensor) -> Tensor:
+        """(B, 6) the target head's offsets (decimetres) from the pooled AP output or, with
+        target_head_input="image", from the current frame's image tokens (B, k, T, D) alone."""
+        if self.config.target_head_input == "image":
+            return self.target_head(frames[:, -1].flatten(1))
+        return self.target_head(pooled)
+
+    def target_loss(self, estimate: Tensor, batch: dict[str, Tensor]) -> Tensor:
         """Per-sample squared error of the target and reference offsets from the hand, in decimetres
         (so a 10 cm miss costs 1), each counted only where the episode has that object."""
         if OBS_ENV_STATE not in batch:
@@ -417,7 +425,7 @@ class SurferModel(nn.Module):
             far = labels[:, :6].unflatten(1, (2, 3)).norm(dim=-1) >= self.config.target_loss_min_distance
             present = present * far
         offsets, present = labels[:, :6] * 10.0, present.repeat_interleave(3, dim=1)
-        err = (self.target_head(pooled) - offsets).pow(2) * present
+        err = (estimate - offsets).pow(2) * present
         return err.sum(1) / present.sum(1).clamp_min(1.0)
 
     @torch.no_grad()

@@ -460,7 +460,7 @@ def where(ckpt: str, skill: str, n: int, size: int, root: str | None = None, lev
             text = model.encode_instruction(b[OBS_LANGUAGE_TOKENS], b[OBS_LANGUAGE_ATTENTION_MASK])
             frames = model.tokenize_frames([b[key] for key in policy.image_keys], text).unsqueeze(1).expand(-1, k, -1, -1)
             _, pooled = model.predict_action(frames, b[OBS_STATE].unsqueeze(1).expand(-1, k, -1), text, return_pooled=True)
-            guess = model.target_head(pooled)[0].numpy() / 10.0
+            guess = model.target_estimate(frames, pooled)[0].numpy() / 10.0
         true = frame_env_state(env.sim, spec.skill, env.target_index, env.reference_index)
         rows.append((spec, guess, true, others))
         env.close()

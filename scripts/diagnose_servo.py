@@ -53,7 +53,7 @@ def servo(ckpt: str, skill: str, n: int, steps: int = 40, size: int = 96) -> np.
                 text = model.encode_instruction(b[OBS_LANGUAGE_TOKENS], b[OBS_LANGUAGE_ATTENTION_MASK])
                 frames = model.tokenize_frames([b[k] for k in policy.image_keys], text).unsqueeze(1)
                 _, pooled = model.predict_action(frames, b[OBS_STATE].unsqueeze(1), text, return_pooled=True)
-                guess = model.target_head(pooled)[0].numpy() / 10.0  # decimetres -> m
+                guess = model.target_estimate(frames, pooled)[0].numpy() / 10.0  # decimetres -> m
                 action = post(policy.select_action(b)).squeeze(0).numpy()
             true = frame_env_state(env.sim, spec.skill, env.target_index, env.reference_index)
             row = (100 * np.linalg.norm(true[:2]), 100 * np.linalg.norm(guess[:2] - true[:2]),

@@ -147,9 +147,10 @@ class Scenes:
                 OBS_ENV_STATE: self.label[idx]}, self.image[idx].float() / 255.0
 
 
-def _pooled(model, batch, image):
+def _estimate(model, batch, image):
+    """The target head's (B, 6) offsets (decimetres) for one frame per scene."""
     frames, states, text = model._encode_batch(batch, [image.unsqueeze(1)])
-    return model.predict_action(frames, states, text, return_pooled=True)[1]
+    return model.target_estimate(frames, model.predict_action(frames, states, text, return_pooled=True)[1])
 
 
 def nearer_named(objects: np.ndarray, named_offset: np.ndarray, estimate: np.ndarray) -> np.ndarray:
@@ -168,7 +169,7 @@ def evaluate(model, scenes: Scenes, mean_offset: np.ndarray) -> dict:
     for i in range(0, len(scenes), 64):
         idx = torch.arange(i, min(i + 64, len(scenes)))
         batch, image = scenes.batch(idx)
-        est.append(model.target_head(_pooled(model, batch, image))[:, :2].numpy() / 10.0)
+        est.append(_estimate(model, batch, image)[:, :2].numpy() / 10.0)
     est = np.concatenate(est)
     true = scenes.label[:, :2].numpy()
     err = np.linalg.norm(est - true, axis=1)
@@ -216,7 +217,7 @@ def train(args, overrides: dict) -> None:
         batch, image = tr.batch(idx)
         if cfg.random_shift_pad:
             image = random_shift(image.unsqueeze(1), cfg.random_shift_pad)[:, 0]
-        loss = model.target_loss(_pooled(model, batch, image), batch).mean()
+        loss = model.target_loss(_estimate(model, batch, image), batch).mean()
         opt.zero_grad()
         loss.backward()
         opt.step()

@@ -167,6 +167,26 @@ def test_target_loss_is_trained_on_the_labels_and_reaches_the_image_encoder(labe
     assert policy.forward(batch)[1]["loss_target"] < 0.5 * info["loss_target"]
 
 
+def test_an_image_target_head_reads_the_image_tokens_and_not_the_arms_state(labelled):
+    """target_head_input="image": the head cannot answer from the arm's state (series E); the default
+    pooled head can. Both are trained by the target loss into the image encoder."""
+    from lerobot.utils.constants import OBS_STATE
+
+    for head, state_matters in (("image", False), ("pooled", True)):
+        policy, batch = _policy_and_batch(labelled, target_loss_weight=1.0, target_head_input=head)
+        policy.eval()
+        other = dict(batch, **{OBS_STATE: batch[OBS_STATE] + 3.0})  # the arm elsewhere, the same images
+        with torch.no_grad():
+            a, b = (policy.forward(x)[1]["loss_target"] for x in (batch, other))
+        assert (abs(a - b) > 1e-4) is state_matters, head
+    policy, batch = _policy_and_batch(labelled, target_loss_weight=1.0, target_head_input="image")
+    policy.train()
+    policy.forward(batch)[0].backward()
+    assert sum(p.grad.abs().sum().item() for p in policy.model.backbone.parameters() if p.grad is not None) > 0
+    with pytest.raises(ValueError, match="'pooled', 'image'"):
+        _policy_and_batch(labelled, target_loss_weight=1.0, target_head_input="state")
+
+
 def test_target_loss_min_distance_leaves_out_the_objects_at_the_hand(labelled):
     """With a minimum distance, a frame whose object lies nearer the hand counts as if it had none."""
     policy, batch = _policy_and_batch(labelled, target_loss_weight=1.0, target_loss_min_distance=0.1)
