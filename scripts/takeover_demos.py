@@ -1,4 +1,4 @@
-"""Recovery demonstrations from the policy's own states (DAgger-style takeover; EXPERIMENTS series E).
+r"""Recovery demonstrations from the policy's own states (DAgger-style takeover; EXPERIMENTS series E).
 
     MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/takeover_demos.py CKPT OUT_ROOT REPO_ID N_EPISODES \
         [--seed=11] [--num_workers=2] [--first_step=4] [--last_step=24] [--image_size=96]
@@ -36,12 +36,22 @@ LEVELS = [1, 2, 3, 4]
 SHARD = int(os.environ.get("TAKEOVER_SHARD", "50"))  # episodes per shard: the unit of resume
 
 
+OPTIONS = ("seed", "num_workers", "first_step", "last_step", "image_size")
+
+
 def _args(argv):
+    if {"--help", "-h"} & set(argv):
+        print(__doc__)
+        raise SystemExit(0)
     pos = [a for a in argv if not a.startswith("--")]
-    opts = dict(a[2:].split("=", 1) for a in argv if a.startswith("--"))
-    if len(pos) != 4 or set(opts) - {"seed", "num_workers", "first_step", "last_step", "image_size"}:
-        raise SystemExit(__doc__)
-    return pos[0], Path(pos[1]), pos[2], int(pos[3]), {k: int(v) for k, v in opts.items()}
+    flags = [a[2:].split("=", 1) for a in argv if a.startswith("--")]
+    bad = [f"--{f[0]}" for f in flags if len(f) != 2 or f[0] not in OPTIONS or not f[1].lstrip("-").isdigit()]
+    if len(pos) != 4 or bad or not pos[3].isdigit():
+        why = f"unknown or malformed {', '.join(bad)} (options: {', '.join('--' + o + '=INT' for o in OPTIONS)})" \
+            if bad else "CKPT OUT_ROOT REPO_ID N_EPISODES are required, N_EPISODES an integer"
+        print(f"takeover_demos: {why}\n{__doc__}", file=sys.stderr)
+        raise SystemExit(2)
+    return pos[0], Path(pos[1]), pos[2], int(pos[3]), {k: int(v) for k, v in flags}
 
 
 def _features(image_size: int):
@@ -208,8 +218,9 @@ def main(argv=None) -> int:
         ckpt = str(resolve_checkpoint(ckpt))
     except SpecError as e:
         raise SystemExit(f"CKPT: {e}")
-    if out_root.exists():
-        raise SystemExit(f"{out_root} exists: remove it, or its shards are combined again from {out_root}.shards")
+    interrupted_merge = (out_root.parent / f".{out_root.name}.seawave-combine").exists()  # combine's marker
+    if out_root.exists() and not interrupted_merge:
+        raise SystemExit(f"{out_root} exists (a finished run): remove it to combine {out_root}.shards again")
     shards = Path(f"{out_root}.shards")
     shards.mkdir(parents=True, exist_ok=True)
     todo = [i for i in range(n // SHARD) if not (shards / f"shard-{i:07d}").exists()]
@@ -242,7 +253,7 @@ def main(argv=None) -> int:
     for p in parts:
         argv += [str(p), repo_id]
     if len(parts) == 1:
-        shutil.copytree(parts[0], out_root)
+        shutil.copytree(parts[0], out_root, dirs_exist_ok=True)
         return 0
     return subprocess.call([sys.executable, "-m", "seawave_sim.reproduce.combine", *argv])
 

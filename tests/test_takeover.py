@@ -77,3 +77,8 @@ def test_takeover_refuses_bad_arguments_before_any_work(tmp_path):
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode != 0 and "no config.json" in proc.stderr
     assert not (tmp_path / "o").exists() and not (tmp_path / "o.shards").exists()
+    proc = subprocess.run([sys.executable, str(SCRIPT), "ckpt", str(tmp_path / "o"), "local/x", "50", "--seed"],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and "malformed --seed" in proc.stderr and "--num_workers=INT" in proc.stderr
+    help_ = subprocess.run([sys.executable, str(SCRIPT), "--help"], capture_output=True, text=True, timeout=120)
+    assert help_.returncode == 0 and "N_EPISODES" in help_.stdout
