@@ -1,7 +1,7 @@
 r"""Recovery demonstrations from the policy's own states (DAgger-style takeover; EXPERIMENTS series E).
 
     MUJOCO_GL=egl OMP_NUM_THREADS=1 python scripts/takeover_demos.py CKPT OUT_ROOT REPO_ID N_EPISODES \
-        [--seed=11] [--num_workers=2] [--first_step=4] [--last_step=24] [--image_size=96]
+        [--seed=11] [--num_workers=2] [--first_step=4] [--last_step=24] [--image_size=96] [--shard_size=50]
 
 Why: series D/E measured that a trained policy stalls 4-8 cm beside the target with the hand low,
 where no demonstration ever was (the expert is always centred there), and its target head then
@@ -13,7 +13,7 @@ finishes the episode. Only the expert's part is recorded: its observations, its 
 `observation.environment_state` labels measured live. Episodes the expert cannot finish cleanly
 are redrawn, as in `seawave-generate`.
 
-The output is a hand-camera-only SeaWave dataset in shards of SHARD episodes
+The output is a hand-camera-only SeaWave dataset in shards of --shard_size episodes
 (OUT_ROOT.shards/shard-NNNNNNN, each written and renamed atomically: an interrupted run resumes at
 the first missing shard), combined at the end into OUT_ROOT with `seawave_sim.reproduce.combine`.
 The records in meta/seawave_episodes.jsonl carry the policy's prefix actions ("takeover"), so the
@@ -33,10 +33,7 @@ from pathlib import Path
 
 SKILLS = ["pick", "place", "move_near", "push_aside"]
 LEVELS = [1, 2, 3, 4]
-SHARD = int(os.environ.get("TAKEOVER_SHARD", "50"))  # episodes per shard: the unit of resume
-
-
-OPTIONS = ("seed", "num_workers", "first_step", "last_step", "image_size")
+OPTIONS = ("seed", "num_workers", "first_step", "last_step", "image_size", "shard_size")
 
 
 def _args(argv):
@@ -138,7 +135,7 @@ def replay(record: dict, actions=()) -> tuple:
         env.close()
 
 
-def _shard(ckpt, out_root, repo_id, index, seed, k_range, image_size, counter):
+def _shard(ckpt, out_root, repo_id, index, shard_size, seed, k_range, image_size, counter):
     import numpy as np
     from lerobot.configs.video import RGBEncoderConfig
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
@@ -166,7 +163,7 @@ def _shard(ckpt, out_root, repo_id, index, seed, k_range, image_size, counter):
                                streaming_encoding=True, encoder_queue_maxsize=cfg.episode_length + 1,
                                encoder_threads=1)
     records = []
-    for slot in range(index * SHARD, (index + 1) * SHARD):
+    for slot in range(index * shard_size, (index + 1) * shard_size):
         for attempt in range(cfg.max_attempts):
             try:
                 spec, scene_seed = make_spec(cfg, slot, attempt)
@@ -195,12 +192,12 @@ def _shard(ckpt, out_root, repo_id, index, seed, k_range, image_size, counter):
     os.replace(tmp, final)
 
 
-def _worker(ckpt, out_root, repo_id, indices, seed, k_range, image_size, counter):
+def _worker(ckpt, out_root, repo_id, indices, shard_size, seed, k_range, image_size, counter):
     from seawave_sim.threads import configure_threads
 
     configure_threads(1)
     for i in indices:
-        _shard(ckpt, out_root, repo_id, i, seed, k_range, image_size, counter)
+        _shard(ckpt, out_root, repo_id, i, shard_size, seed, k_range, image_size, counter)
 
 
 def main(argv=None) -> int:
@@ -209,8 +206,9 @@ def main(argv=None) -> int:
     ckpt, out_root, repo_id, n, opts = _args(sys.argv[1:] if argv is None else argv)
     seed, workers = opts.get("seed", 11), opts.get("num_workers", 2)
     k_range = (opts.get("first_step", 4), opts.get("last_step", 24))
-    if n % SHARD:
-        raise SystemExit(f"N_EPISODES must be a multiple of {SHARD}, got {n}")
+    shard = opts.get("shard_size", 50)  # episodes per shard: the unit of resume
+    if shard < 1 or n % shard:
+        raise SystemExit(f"N_EPISODES must be a multiple of --shard_size ({shard}), got {n}")
     from seawave_sim.benchmark.policies import resolve_checkpoint
     from seawave_sim.scene import SpecError
 
@@ -223,16 +221,16 @@ def main(argv=None) -> int:
         raise SystemExit(f"{out_root} exists (a finished run): remove it to combine {out_root}.shards again")
     shards = Path(f"{out_root}.shards")
     shards.mkdir(parents=True, exist_ok=True)
-    todo = [i for i in range(n // SHARD) if not (shards / f"shard-{i:07d}").exists()]
-    done = n // SHARD - len(todo)
+    todo = [i for i in range(n // shard) if not (shards / f"shard-{i:07d}").exists()]
+    done = n // shard - len(todo)
     ctx = mp.get_context("spawn")
     counter = ctx.Queue()
-    procs = [ctx.Process(target=_worker, args=(ckpt, str(out_root), repo_id, todo[w::workers], seed, k_range,
+    procs = [ctx.Process(target=_worker, args=(ckpt, str(out_root), repo_id, todo[w::workers], shard, seed, k_range,
                                                     opts.get("image_size", 96), counter))
              for w in range(workers)]
     for p in procs:
         p.start()
-    bar = tqdm(total=n, initial=done * SHARD, desc="takeover episodes", unit="ep")
+    bar = tqdm(total=n, initial=done * shard, desc="takeover episodes", unit="ep")
     failed = 0
     while any(p.is_alive() for p in procs) or not counter.empty():
         try:

@@ -35,9 +35,9 @@ def _wrist_checkpoint(tmp_path: Path) -> Path:
 
 def test_takeover_episodes_start_where_the_policy_left_the_arm_and_the_expert_finishes_them(tmp_path):
     ckpt, out = _wrist_checkpoint(tmp_path), tmp_path / "takeover"
-    env = {**os.environ, "TAKEOVER_SHARD": "2", "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
+    env = {**os.environ, "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
     proc = subprocess.run([sys.executable, str(SCRIPT), str(ckpt), str(out), "local/takeover", "2", "--num_workers=1",
-                           "--first_step=3", "--last_step=6", "--image_size=32"],
+                           "--first_step=3", "--last_step=6", "--image_size=32", "--shard_size=2"],
                           capture_output=True, text=True, timeout=600, env=env)
     assert proc.returncode == 0, proc.stderr[-3000:]
     info = json.loads((out / "meta" / "info.json").read_text())
