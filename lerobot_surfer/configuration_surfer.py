@@ -115,6 +115,13 @@ class SurferConfig(PreTrainedConfig):
             mean of every chunk's prediction for this step, weights exp(-coeff * i) with i = 0 for the
             oldest (ACT's 0.01). Inference only: a checkpoint can be evaluated with or without it.
             Needs n_action_steps = 1.
+        gripper_threshold: None, or a value in (0, 1): inference only (a step of the postprocessor,
+            after unnormalising), the gripper command (the action's last dimension, 1 open .. 0
+            closed) becomes 1 where it is >= the threshold and 0 below. SeaWave's expert only ever
+            commands open or closed, while a regression head settles between them, and the gripper
+            is position-controlled: a half-closed command holds a narrow object loosely or not at
+            all. Built into the postprocessor a policy is saved with; `scripts/set_inference.py`
+            writes a copy of a checkpoint with another value (docs/EXPERIMENTS.md, series F).
         action_head: "continuous" (MSE, as the paper states) or "discrete" (n_action_bins bins per
             dimension over [-action_bin_limit, action_bin_limit] in normalised units, cross-entropy,
             as the original release).
@@ -204,6 +211,7 @@ class SurferConfig(PreTrainedConfig):
     chunk_size: int = 1
     n_action_steps: int = 1
     temporal_ensemble_coeff: float | None = None
+    gripper_threshold: float | None = None
     action_head: str = "continuous"
     action_loss: str = "mse"
     action_loss_weights: list[float] | None = None
@@ -267,6 +275,9 @@ class SurferConfig(PreTrainedConfig):
                 f"`temporal_ensemble_coeff` averages a new chunk at every step, so `n_action_steps` must be 1, "
                 f"got {self.n_action_steps} (as ACT requires)."
             )
+        if self.gripper_threshold is not None and not 0.0 < self.gripper_threshold < 1.0:
+            raise ValueError(f"`gripper_threshold` is a gripper command between closed (0) and open (1), in (0, 1), "
+                             f"or None for the raw command; got {self.gripper_threshold}.")
         if self.n_scene_layers is not None and self.n_scene_layers < 1:
             raise ValueError(f"`n_scene_layers` must be >= 1 or None, got {self.n_scene_layers}.")
         if self.dim_model % self.n_heads:

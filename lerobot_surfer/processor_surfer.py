@@ -2,7 +2,7 @@
 
 Pre: rename -> add batch dim -> tokenise the instruction -> device -> normalise (state and action
 with dataset stats; images are resized/normalised inside the model with the encoder's own stats).
-Post: unnormalise the action -> cpu.
+Post: unnormalise the action -> (with `gripper_threshold`) open or close the gripper -> cpu.
 """
 
 import tempfile
@@ -12,8 +12,10 @@ from typing import Any
 
 import torch
 
+from lerobot.configs.types import PipelineFeatureType, PolicyFeature
 from lerobot.processor import (
     PolicyAction,
+    PolicyActionProcessorStep,
     PolicyProcessorPipeline,
     ProcessorStepRegistry,
     TokenizerProcessorStep,
@@ -89,6 +91,29 @@ class SurferTokenizerProcessorStep(TokenizerProcessorStep):
 TOKENIZER_STATE_PREFIX = "tokenizer_file."
 
 
+@dataclass
+@ProcessorStepRegistry.register(name="surfer_gripper_threshold")
+class GripperThresholdProcessorStep(PolicyActionProcessorStep):
+    """The gripper command (dimension `index` of an unnormalised action) set to 1 (open) where it
+    is >= `threshold`, else 0 (closed): the expert's commands are only ever one or the other."""
+
+    threshold: float = 0.5
+    index: int = -1
+
+    def action(self, action: PolicyAction) -> PolicyAction:
+        action = action.clone()
+        action[..., self.index] = (action[..., self.index] >= self.threshold).to(action.dtype)
+        return action
+
+    def get_config(self) -> dict[str, Any]:
+        return {"threshold": self.threshold, "index": self.index}
+
+    def transform_features(
+        self, features: dict[PipelineFeatureType, dict[str, PolicyFeature]]
+    ) -> dict[PipelineFeatureType, dict[str, PolicyFeature]]:
+        return features
+
+
 def make_surfer_pre_post_processors(
     config: SurferConfig,
     dataset_stats: dict[str, dict[str, torch.Tensor]] | None = None,
@@ -107,5 +132,7 @@ def make_surfer_pre_post_processors(
         input_steps=[
             steps.rename_observations, steps.add_batch_dim, tokenizer, steps.to_device, steps.normalize
         ],
-        output_steps=[steps.unnormalize, steps.to_cpu],
+        output_steps=[steps.unnormalize,
+                      *([GripperThresholdProcessorStep(config.gripper_threshold)] if config.gripper_threshold else []),
+                      steps.to_cpu],
     )
