@@ -1,8 +1,10 @@
 """Paired comparison of two `seawave-benchmark` runs on the same protocol episodes.
 
-    python scripts/compare_runs.py RUN_A RUN_B [--rule=clean|paper] [--by_skill]
+    python scripts/compare_runs.py RUN_A RUN_B [--rule=clean|paper] [--by_skill] [--policy_a=LABEL] [--policy_b=LABEL]
 
-RUN_A and RUN_B are benchmark output folders (or their `episodes.jsonl`), each holding one policy.
+RUN_A and RUN_B are benchmark output folders (or their `episodes.jsonl`), each holding one policy,
+or several with `--policy_a` / `--policy_b` naming the one to take (e.g. `--policy_b=blind` from a
+run of the floor, which holds expert, blind and random).
 Episodes are paired by (task, episode) and must be the same episode in both runs: the same
 instruction, skill, table, objects and door (the camera may differ, e.g. blind rendered at 32 px
 against a policy at 96 px). Episodes only one run has are left out and counted. Per level and
@@ -26,7 +28,7 @@ from seawave_sim.benchmark.protocol import wilson
 RULES = {"clean": "success", "paper": "paper_success"}
 
 
-def load(path: str) -> dict:
+def load(path: str, policy: str | None = None) -> dict:
     p = Path(path)
     p = p / "episodes.jsonl" if p.is_dir() else p
     if not p.is_file():
@@ -36,8 +38,12 @@ def load(path: str) -> dict:
         if line.strip():
             r = json.loads(line)
             runs[r["policy"]][(r["task"], r["episode"])] = r
+    if policy is not None:
+        if policy not in runs:
+            raise ValueError(f"{p} holds no policy {policy!r}; it holds {sorted(runs)}")
+        return runs[policy]
     if len(runs) != 1:
-        raise ValueError(f"{p} holds {len(runs)} policies ({sorted(runs)}): compare one against one")
+        raise ValueError(f"{p} holds {len(runs)} policies ({sorted(runs)}): name one with --policy_a / --policy_b")
     return next(iter(runs.values()))
 
 
@@ -113,12 +119,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("run_b")
     ap.add_argument("--rule", default="clean", help=f"which success: one of {list(RULES)}")
     ap.add_argument("--by_skill", action="store_true", help="also one row per level and skill")
+    ap.add_argument("--policy_a", help="the policy label to take from RUN_A when it holds several")
+    ap.add_argument("--policy_b", help="the policy label to take from RUN_B when it holds several")
     args = ap.parse_args(argv)
     if args.rule not in RULES:
         print(f"compare_runs: --rule={args.rule!r} is not one of {list(RULES)}", file=sys.stderr)
         return 2
     try:
-        lines = compare(load(args.run_a), load(args.run_b), args.rule, args.by_skill)
+        lines = compare(load(args.run_a, args.policy_a), load(args.run_b, args.policy_b), args.rule, args.by_skill)
     except (FileNotFoundError, ValueError) as e:
         print(f"compare_runs: {e}", file=sys.stderr)
         return 2

@@ -55,3 +55,19 @@ def test_different_episodes_and_bad_options_are_refused(tmp_path, capsys):
     assert "not one of ['clean', 'paper']" in capsys.readouterr().err
     assert compare_runs.main([str(ra), str(tmp_path / "none")]) == 2
     assert "no episodes.jsonl" in capsys.readouterr().err
+
+
+def test_a_run_of_several_policies_needs_the_one_named(tmp_path, capsys):
+    a = {("level_1", i): i < 3 for i in range(4)}
+    floor = _run(tmp_path / "floor", "expert", {k: True for k in a})
+    with open(floor / "episodes.jsonl", "a") as f:  # a floor run: expert and blind on the same episodes
+        for line in (_run(tmp_path / "blind", "blind", {k: False for k in a}) / "episodes.jsonl").read_text().splitlines():
+            f.write(line + "\n")
+    ra = _run(tmp_path / "a", "A", a)
+    assert compare_runs.main([str(ra), str(floor)]) == 2
+    assert "name one with --policy_a / --policy_b" in capsys.readouterr().err
+    assert compare_runs.main([str(ra), str(floor), "--policy_b=random"]) == 2
+    assert "holds no policy 'random'; it holds ['blind', 'expert']" in capsys.readouterr().err
+    assert compare_runs.main([str(ra), str(floor), "--policy_b=blind"]) == 0
+    row = next(line for line in capsys.readouterr().out.splitlines() if line.startswith("| level_1"))
+    assert "3/4" in row and "0/4" in row and "| 3 / 0 |" in row
