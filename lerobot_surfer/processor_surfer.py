@@ -133,6 +133,6 @@ def make_surfer_pre_post_processors(
             steps.rename_observations, steps.add_batch_dim, tokenizer, steps.to_device, steps.normalize
         ],
         output_steps=[steps.unnormalize,
-                      *([GripperThresholdProcessorStep(config.gripper_threshold)] if config.gripper_threshold else []),
+                      *([GripperThresholdProcessorStep(config.gripper_threshold)] if config.gripper_threshold is not None else []),
                       steps.to_cpu],
     )

@@ -23,7 +23,6 @@ SETTINGS = {  # inference-only SurferConfig fields: name -> parser of the flag's
     "n_action_steps": int,
     "temporal_ensemble_coeff": lambda v: None if v.lower() == "none" else float(v),
 }
-THRESHOLD_STEP = "surfer_gripper_threshold"
 
 
 def parse(argv: list[str]) -> argparse.Namespace:
@@ -48,12 +47,16 @@ def parse(argv: list[str]) -> argparse.Namespace:
 
 def postprocessor_steps(steps: list[dict], threshold: float | None) -> list[dict]:
     """The saved postprocessor's steps with the threshold step removed, then (when set) inserted
-    right after the unnormaliser, as `make_surfer_pre_post_processors` builds it."""
-    steps = [s for s in steps if s.get("registry_name") != THRESHOLD_STEP]
+    right after the unnormaliser, as `make_surfer_pre_post_processors` builds it; the entry is
+    written from the step itself (its registered name and `get_config`)."""
+    from lerobot_surfer.processor_surfer import GripperThresholdProcessorStep as Step
+
+    steps = [s for s in steps if s.get("registry_name") != Step._registry_name]
     if threshold is None:
         return steps
     at = next(i for i, s in enumerate(steps) if s.get("registry_name") == "unnormalizer_processor") + 1
-    return steps[:at] + [{"registry_name": THRESHOLD_STEP, "config": {"threshold": threshold, "index": -1}}] + steps[at:]
+    entry = {"registry_name": Step._registry_name, "config": Step(threshold).get_config()}
+    return steps[:at] + [entry] + steps[at:]
 
 
 def label(checkpoint: Path, changes: dict) -> str:
