@@ -125,6 +125,11 @@ class SurferConfig(PreTrainedConfig):
         action_head: "continuous" (MSE, as the paper states) or "discrete" (n_action_bins bins per
             dimension over [-action_bin_limit, action_bin_limit] in normalised units, cross-entropy,
             as the original release).
+        action_experts: 1 (the paper's one head) or the number of heads in a mixture whose
+            weights (a softmax) are read from the instruction alone, so that skills the shared
+            network serves badly together (series N-O: the doors learn alone, not in the mix) can
+            have a head each without skill labels. Not in the paper; needs text_tokens="pooled".
+            8 heads did not help level 1 (docs/EXPERIMENTS.md, series F2).
         action_loss: the continuous head's loss, "mse" (the paper) or "l1" (ACT's: the median of the
             demonstrations' actions rather than their mean, sharper where they disagree).
         action_loss_weights: None (every action dimension counts alike, the paper) or one weight >= 0
@@ -213,6 +218,7 @@ class SurferConfig(PreTrainedConfig):
     temporal_ensemble_coeff: float | None = None
     gripper_threshold: float | None = None
     action_head: str = "continuous"
+    action_experts: int = 1
     action_loss: str = "mse"
     action_loss_weights: list[float] | None = None
     n_action_bins: int = 256
@@ -250,10 +256,10 @@ class SurferConfig(PreTrainedConfig):
         _check_choice("scene_target", self.scene_target, SCENE_TARGETS)
         _check_choice("text_tokens", self.text_tokens, TEXT_TOKENS)
         if self.text_tokens == "sequence" and (self.film_instruction or self.token_learner_text
-                                               or self.scene_condition == "instruction"):
+                                               or self.scene_condition == "instruction" or self.action_experts > 1):
             raise ValueError("text_tokens='sequence' gives AP the instruction's tokens; film_instruction, "
-                             "token_learner_text and scene_condition='instruction' condition on one vector and "
-                             "need text_tokens='pooled'.")
+                             "token_learner_text, scene_condition='instruction' and action_experts > 1 condition "
+                             "on one vector and need text_tokens='pooled'.")
         positive = {
             "n_obs_steps": self.n_obs_steps, "image_size": self.image_size, "dim_model": self.dim_model,
             "n_heads": self.n_heads, "n_layers": self.n_layers, "dim_feedforward": self.dim_feedforward,
@@ -261,6 +267,7 @@ class SurferConfig(PreTrainedConfig):
             "state_hidden_dim": self.state_hidden_dim,
             "token_learner_hidden_dim": self.token_learner_hidden_dim,
             "chunk_size": self.chunk_size, "n_action_steps": self.n_action_steps,
+            "action_experts": self.action_experts,
         }
         for name, value in positive.items():
             if value < 1:

@@ -326,7 +326,8 @@ class SurferModel(nn.Module):
         else:
             text_token = (text + self.text_type).unsqueeze(1)
         context = torch.cat([text_token, self.state_encoder(states) + self.state_pos], dim=1)
-        return self.action_predictor(self._queries(frames), context, return_pooled=return_pooled)
+        return self.action_predictor(self._queries(frames), context, return_pooled=return_pooled,
+                                     instruction=text if text.ndim == 2 else None)
 
     def predict_scene(self, frames: Tensor, head_out: Tensor, text: Tensor) -> Tensor:
         """E_sp(I_{t-k:t}, A'(t+1)) -> predicted tokens of frame t+1."""
@@ -384,6 +385,8 @@ class SurferModel(nn.Module):
             valid_steps = torch.ones_like(per_step)
         act = (per_step * valid_steps).sum(1) / valid_steps.sum(1).clamp_min(1.0)
         info = {"loss_act": act.mean().item()}
+        if self.action_head.n_experts > 1:  # how sharply the instruction picks an expert (1: one each)
+            info["gate_max"] = self.action_head.last_gate.max(-1).values.mean().item()
         if self.config.target_loss_weight > 0:
             target_loss = self.target_loss(self.target_estimate(frames, pooled), batch)
             info["loss_target"] = target_loss.mean().item()

@@ -41,13 +41,29 @@ class ActionHead(nn.Module):
         self.action_dim, self.chunk = action_dim, config.chunk_size
         self.n_bins = config.n_action_bins if self.discrete else 1
         self.limit = config.action_bin_limit
-        self.net = nn.Sequential(
-            nn.LayerNorm(config.dim_model), nn.Linear(config.dim_model, config.dim_model), nn.GELU(),
-            nn.Linear(config.dim_model, self.chunk * action_dim * self.n_bins),
-        )
+        d, out_dim = config.dim_model, self.chunk * action_dim * self.n_bins
 
-    def forward(self, pooled: Tensor) -> Tensor:
-        out = self.net(pooled)
+        def mlp():
+            return nn.Sequential(nn.LayerNorm(d), nn.Linear(d, d), nn.GELU(), nn.Linear(d, out_dim))
+
+        self.n_experts = config.action_experts
+        if self.n_experts == 1:
+            self.net = mlp()
+        else:  # a mixture of heads weighted by the instruction (docs/EXPERIMENTS.md, series F2)
+            self.experts = nn.ModuleList(mlp() for _ in range(self.n_experts))
+            self.gate = nn.Linear(d, self.n_experts)
+            self.last_gate: Tensor | None = None  # (B, n_experts) of the last forward, for logging
+
+    def forward(self, pooled: Tensor, instruction: Tensor | None = None) -> Tensor:
+        """pooled (B, D); instruction (B, D), the projected instruction that weighs the experts."""
+        if self.n_experts == 1:
+            out = self.net(pooled)
+        else:
+            if instruction is None:
+                raise ValueError("an action head with several experts needs the instruction to weigh them")
+            gate = self.gate(instruction).softmax(-1)
+            self.last_gate = gate.detach()
+            out = torch.einsum("bk,bko->bo", gate, torch.stack([e(pooled) for e in self.experts], dim=1))
         if self.discrete:
             return out.view(-1, self.chunk, self.action_dim, self.n_bins)
         return out.view(-1, self.chunk, self.action_dim)
@@ -82,15 +98,18 @@ class ActionPredictor(nn.Module):
         self.net = _encoder(config, config.n_layers) if self.concat else _decoder(config, config.n_layers)
         self.head = ActionHead(config, action_dim)
 
-    def forward(self, image_tokens: Tensor, context: Tensor, return_pooled: bool = False):
+    def forward(self, image_tokens: Tensor, context: Tensor, return_pooled: bool = False,
+                instruction: Tensor | None = None):
         """image_tokens (B, Q, D) with positions added; context (B, M, D) -> head output (and the
-        pooled (B, D) feature it was read from, for auxiliary heads)."""
+        pooled (B, D) feature it was read from, for auxiliary heads). `instruction` (B, D) weighs
+        the head's experts when it has several."""
         if self.concat:
             out = self.net(torch.cat([image_tokens, context], dim=1))[:, : image_tokens.shape[1]]
         else:
             out = self.net(image_tokens, context)
         pooled = out.mean(dim=1)
-        return (self.head(pooled), pooled) if return_pooled else self.head(pooled)
+        out = self.head(pooled, instruction)
+        return (out, pooled) if return_pooled else out
 
 
 class ScenePredictor(nn.Module):

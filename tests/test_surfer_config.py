@@ -139,7 +139,19 @@ def test_cpu_preset_parses_and_flags_override():
     assert cfg.dataset.repo_id == "local/seawave_demo"
 
 
-@pytest.mark.parametrize("name", ["surfer_paper.json", "surfer_cpu.json"])
+def test_level1_preset_is_the_cpu_preset_with_the_level1_recipe():
+    """surfer_cpu_level1.json changes only what docs/EXPERIMENTS.md (series F, F2) kept for level 1."""
+    cpu = _parse_preset("surfer_cpu.json", "--dataset.repo_id=local/x")
+    l1 = _parse_preset("surfer_cpu_level1.json", "--dataset.repo_id=local/x")
+    recipe = {"use_scene_prediction": False, "cameras": ["wrist"], "film_instruction": True,
+              "target_loss_weight": 1.0, "state_mask_dims": (0, 1, 2, 3, 4, 5, 6)}
+    assert {k: getattr(l1.policy, k) for k in recipe} == recipe
+    same = [k for k in vars(cpu.policy) if k not in recipe]
+    assert {k: getattr(l1.policy, k) for k in same} == {k: getattr(cpu.policy, k) for k in same}
+    assert (l1.steps, l1.batch_size, l1.seed, l1.num_workers) == (10000, 32, 1000, 1)
+
+
+@pytest.mark.parametrize("name", ["surfer_paper.json", "surfer_cpu.json", "surfer_cpu_level1.json"])
 def test_presets_hold_no_machine_paths(name):
     def strings(node):
         if isinstance(node, dict):

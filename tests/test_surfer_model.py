@@ -389,7 +389,7 @@ def _plain(policy, images):
 
 
 @pytest.mark.parametrize("overrides", [{"film_instruction": True}, {"text_tokens": "sequence"},
-                                       {"token_learner_text": True}])
+                                       {"token_learner_text": True}, {"action_experts": 3}])
 def test_instruction_options_round_trip_and_select_action(tmp_path, overrides):
     policy, cfg, meta = _policy(**overrides)
     batch, pre, post = tiny_batch(cfg, meta)
