@@ -2,6 +2,7 @@
 
 import pytest
 import torch
+from lerobot.utils.constants import OBS_LANGUAGE_ATTENTION_MASK, OBS_LANGUAGE_TOKENS
 from surfer_fixtures import tiny_batch, tiny_config
 
 from lerobot_surfer.modeling_surfer import SurferPolicy
@@ -41,7 +42,10 @@ def test_the_action_loss_trains_the_gate_and_every_expert_and_logs_how_sharp_the
     head = policy.model.action_head
     assert head.gate.weight.grad.abs().sum() > 0
     assert all(e[-1].weight.grad.abs().sum() > 0 for e in head.experts)
-    assert 0.5 <= info["gate_max"] <= 1.0
+    with torch.no_grad():  # the logged sharpness is the gate the batch's own instructions computed
+        text = policy.model.encode_instruction(batch[OBS_LANGUAGE_TOKENS], batch[OBS_LANGUAGE_ATTENTION_MASK])
+        expected = head.gate(text).softmax(-1).max(-1).values.mean().item()
+    assert info["gate_max"] == pytest.approx(expected, abs=1e-6)
     assert policy.model.text_proj.weight.grad.abs().sum() > 0  # the gate reads the projected words
 
 
