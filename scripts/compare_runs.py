@@ -12,6 +12,11 @@ pooled over levels 2-4 it prints each run's k/n with the Wilson interval, the di
 with Newcombe's interval for paired proportions (his method 10: the hybrid score interval with
 the pairs' correlation), the discordant pairs (solved by A only / by B only) and the exact McNemar
 p-value on them. This is the comparison docs/EXPERIMENTS.md uses between runs.
+
+Several runs pool: RUN_A and RUN_B may each be a comma-separated list, paired in order (two seeds
+of A on the protocol and the validation episodes against the same two of B: 190 pairs from two
+95-episode sets). A single RUN_B is paired with every RUN_A (e.g. the blind floor, on the same
+episodes as each).
 """
 
 from __future__ import annotations
@@ -91,7 +96,7 @@ def compare(a: dict, b: dict, rule: str = "clean", by_skill: bool = False) -> li
             groups["levels 2-4"].append(k)
         if by_skill:
             groups[f"{k[0]} / {a[k]['skill']}"].append(k)
-    pa, pb = next(iter(a.values()))["policy"], next(iter(b.values()))["policy"]
+    pa, pb = (" + ".join(dict.fromkeys(r["policy"] for r in run.values())) for run in (a, b))
     lines = [f"A = {pa}, B = {pb}; {rule} success; {len(shared)} paired episodes "
              f"({len(set(a) - set(b))} only in A, {len(set(b) - set(a))} only in B)", "",
              "| episodes | A | B | A - B, paired 95 % | A only / B only | McNemar p |", "|---|---|---|---|---|---|"]
@@ -113,10 +118,21 @@ def compare(a: dict, b: dict, rule: str = "clean", by_skill: bool = False) -> li
     return lines
 
 
+def load_pooled(paths: str, policy: str | None, n: int | None = None) -> dict:
+    """The runs of a comma-separated list, their keys (task, episode) made (task, episode, i) by
+    their place i in it; a single run is repeated n times (to pair one floor with several runs)."""
+    runs = [load(p, policy) for p in paths.split(",") if p]
+    if n is not None and len(runs) == 1:
+        runs = runs * n
+    if n is not None and len(runs) != n:
+        raise ValueError(f"{len(runs)} runs in RUN_B for {n} in RUN_A: give as many (paired in order) or one")
+    return {(*k, i): r for i, run in enumerate(runs) for k, r in run.items()}
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("run_a")
-    ap.add_argument("run_b")
+    ap.add_argument("run_a", help="a benchmark output folder, or several comma-separated (pooled)")
+    ap.add_argument("run_b", help="the same, paired in order with RUN_A's; or one for all of them")
     ap.add_argument("--rule", default="clean", help=f"which success: one of {list(RULES)}")
     ap.add_argument("--by_skill", action="store_true", help="also one row per level and skill")
     ap.add_argument("--policy_a", help="the policy label to take from RUN_A when it holds several")
@@ -126,7 +142,12 @@ def main(argv: list[str] | None = None) -> int:
         print(f"compare_runs: --rule={args.rule!r} is not one of {list(RULES)}", file=sys.stderr)
         return 2
     try:
-        lines = compare(load(args.run_a, args.policy_a), load(args.run_b, args.policy_b), args.rule, args.by_skill)
+        n = len([p for p in args.run_a.split(",") if p])
+        if n == 1 and "," not in args.run_b:
+            a, b = load(args.run_a, args.policy_a), load(args.run_b, args.policy_b)
+        else:
+            a, b = load_pooled(args.run_a, args.policy_a), load_pooled(args.run_b, args.policy_b, n)
+        lines = compare(a, b, args.rule, args.by_skill)
     except (FileNotFoundError, ValueError) as e:
         print(f"compare_runs: {e}", file=sys.stderr)
         return 2

@@ -71,3 +71,21 @@ def test_a_run_of_several_policies_needs_the_one_named(tmp_path, capsys):
     assert compare_runs.main([str(ra), str(floor), "--policy_b=blind"]) == 0
     row = next(line for line in capsys.readouterr().out.splitlines() if line.startswith("| level_1"))
     assert "3/4" in row and "0/4" in row and "| 3 / 0 |" in row
+
+
+def test_several_runs_pool_in_pairs_and_one_floor_pairs_with_all(tmp_path, capsys):
+    eps = range(4)
+    a1 = _run(tmp_path / "a1", "A", {("level_1", i): i < 3 for i in eps})  # 3/4
+    a2 = _run(tmp_path / "a2", "A2", {("level_1", i): i < 1 for i in eps})  # 1/4
+    b1 = _run(tmp_path / "b1", "B", {("level_1", i): i < 2 for i in eps})  # 2/4
+    b2 = _run(tmp_path / "b2", "B2", {("level_1", i): False for i in eps})  # 0/4
+    assert compare_runs.main([f"{a1},{a2}", f"{b1},{b2}"]) == 0
+    out = capsys.readouterr().out
+    assert "A = A + A2, B = B + B2" in out and "8 paired episodes" in out
+    row = next(line for line in out.splitlines() if line.startswith("| level_1"))
+    assert "4/8" in row and "2/8" in row and "| 2 / 0 |" in row  # a1 beats b1 on episode 2, a2 beats b2 on 0
+    assert compare_runs.main([f"{a1},{a2}", str(b2)]) == 0  # one floor, paired with both
+    row = next(line for line in capsys.readouterr().out.splitlines() if line.startswith("| level_1"))
+    assert "4/8" in row and "0/8" in row and "| 4 / 0 |" in row
+    assert compare_runs.main([f"{a1},{a2}", f"{b1},{b2},{b1}"]) == 2
+    assert "3 runs in RUN_B for 2 in RUN_A" in capsys.readouterr().err
