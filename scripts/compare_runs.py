@@ -142,12 +142,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"compare_runs: --rule={args.rule!r} is not one of {list(RULES)}", file=sys.stderr)
         return 2
     try:
+        a = load_pooled(args.run_a, args.policy_a)
         n = len([p for p in args.run_a.split(",") if p])
-        if n == 1 and "," not in args.run_b:
-            a, b = load(args.run_a, args.policy_a), load(args.run_b, args.policy_b)
-        else:
-            a, b = load_pooled(args.run_a, args.policy_a), load_pooled(args.run_b, args.policy_b, n)
-        lines = compare(a, b, args.rule, args.by_skill)
+        lines = compare(a, load_pooled(args.run_b, args.policy_b, n), args.rule, args.by_skill)
     except (FileNotFoundError, ValueError) as e:
         print(f"compare_runs: {e}", file=sys.stderr)
         return 2

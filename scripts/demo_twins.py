@@ -25,6 +25,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from seawave_sim.datagen.shards import EPISODES_FILE, read_jsonl
+
 
 def episode_twins(state: np.ndarray, action: np.ndarray, position: float, opening: float,
                   min_dz: float) -> tuple[np.ndarray, np.ndarray]:
@@ -44,14 +46,11 @@ def episode_twins(state: np.ndarray, action: np.ndarray, position: float, openin
 
 def skill_table(root: Path, position: float, opening: float, min_dz: float) -> dict[str, dict[str, int]]:
     files = sorted(root.glob("data/*/*.parquet"))
-    meta_path = root / "meta" / "seawave_episodes.jsonl"
+    meta_path = root / "meta" / EPISODES_FILE
     if not files or not meta_path.exists():
         raise SystemExit(f"{root} is not a SeaWave LeRobotDataset (needs data/*/*.parquet and "
-                         "meta/seawave_episodes.jsonl, as seawave-generate writes them)")
-    skills = {}
-    for line in meta_path.read_text().splitlines():
-        row = json.loads(line)
-        skills[int(row["episode_index"])] = row["skill"]
+                         f"meta/{EPISODES_FILE}, as seawave-generate writes them)")
+    skills = {int(row["episode_index"]): row["skill"] for row in read_jsonl(meta_path)}
     df = pd.concat([pd.read_parquet(f, columns=["observation.state", "action", "episode_index"]) for f in files])
     states, actions = np.stack(df["observation.state"].values), np.stack(df["action"].values)
     episodes = df["episode_index"].to_numpy()
