@@ -84,6 +84,11 @@ class SurferConfig(PreTrainedConfig):
             With a k-step state history the expert's smooth motion is predictable from the arm's own
             velocity, a shortcut (the copycat problem) that leaves the image unused; noise is meant to
             break it (it did not raise pick success in series D, run D4).
+        state_dropout: probability, per training sample, that AP sees none of the state (all of it
+            zeroed after normalisation: the mean, as state_mask_dims does for every sample); inference
+            always sees it (minus state_mask_dims). Hiding the state from every sample helps the reaches
+            that must end at a point and costs push_aside, which needs to know where the arm is
+            (docs/EXPERIMENTS.md, series H); seeing it in some samples only is meant to keep both.
         state_mask_dims: indices of state dimensions the policy does not see (zeroed after
             normalisation, in training and inference), e.g. (0, 1) hides the gripper's x-y: the
             expert's motion from the one fixed start pose is predictable from where the arm already
@@ -110,6 +115,13 @@ class SurferConfig(PreTrainedConfig):
         chunk_size: actions predicted per step, a_t..a_{t+chunk_size-1} (1 = the paper's single-step
             head; ACT and Diffusion Policy show that predicting chunks curbs compounding errors).
         n_action_steps: actions of each predicted chunk executed before predicting again (<= chunk_size).
+        previous_action_input: give AP the action executed one step before, a_{t-1} (normalised; the
+            mean action, zeros, at an episode's first step), as one more context token. Training reads
+            it from the dataset (action_delta_indices start at -1), inference from the policy's own
+            last action. One frame cannot tell place's way down from its way up (the same state asks
+            for opposite commands, `scripts/demo_twins.py`); the last command can. Not in the paper;
+            on the level-1 recipe it cost 10.5 points and place stayed at 0 (docs/EXPERIMENTS.md,
+            series J of 2026-12-23): off by default.
         temporal_ensemble_coeff: None, or ACT's temporal ensembling (LeRobot's ACTTemporalEnsembler):
             a chunk is predicted at every step and the action executed is the exponentially weighted
             mean of every chunk's prediction for this step, weights exp(-coeff * i) with i = 0 for the
@@ -194,6 +206,7 @@ class SurferConfig(PreTrainedConfig):
     token_learner_text: bool = False
     random_shift_pad: int = 0
     state_noise_std: float = 0.0
+    state_dropout: float = 0.0
     state_mask_dims: tuple[int, ...] = ()
     cameras: list[str] = field(default_factory=list)
     state_hidden_dim: int = 128
@@ -215,6 +228,7 @@ class SurferConfig(PreTrainedConfig):
     # Action head.
     chunk_size: int = 1
     n_action_steps: int = 1
+    previous_action_input: bool = False
     temporal_ensemble_coeff: float | None = None
     gripper_threshold: float | None = None
     action_head: str = "continuous"
@@ -314,6 +328,9 @@ class SurferConfig(PreTrainedConfig):
             raise ValueError(f"`target_loss_min_distance` is in metres, in [0, 1), got {self.target_loss_min_distance}.")
         if self.state_noise_std < 0:
             raise ValueError(f"`state_noise_std` must be >= 0, got {self.state_noise_std}.")
+        if not 0.0 <= self.state_dropout < 1.0:
+            raise ValueError(f"`state_dropout` is a probability in [0, 1) (1 hides the state from every sample: "
+                             f"use `state_mask_dims` for that), got {self.state_dropout}.")
         if self.random_shift_pad < 0:
             raise ValueError(f"`random_shift_pad` must be >= 0 pixels, got {self.random_shift_pad}.")
         for name in ("scene_loss_weight", "lr_scale_vision_encoder", "lr_scale_text_encoder"):
@@ -420,8 +437,9 @@ class SurferConfig(PreTrainedConfig):
 
     @property
     def action_delta_indices(self) -> list[int]:
-        # a_t (the paper's A(t+1), which leads to frame t+1) and, when chunking, the actions after it
-        return list(range(self.chunk_size))
+        # a_t (the paper's A(t+1), which leads to frame t+1) and, when chunking, the actions after it;
+        # a_{t-1} first when AP is given the previous action
+        return list(range(-1 if self.previous_action_input else 0, self.chunk_size))
 
     @property
     def reward_delta_indices(self) -> None:

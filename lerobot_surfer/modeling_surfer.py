@@ -83,6 +83,7 @@ class SurferPolicy(PreTrainedPolicy):
         self._states: deque[Tensor] = deque(maxlen=self.config.n_obs_steps)
         self._instruction: tuple[Tensor, Tensor] | None = None  # (tokens, embedding) of this episode
         self._action_queue: deque[Tensor] = deque(maxlen=self.config.n_action_steps)
+        self._previous_action: Tensor | None = None  # the last action returned (normalised)
         self._predicted_scene: Tensor | None = None
         self.last_scene_error: Tensor | None = None
         self._ensembler = None
@@ -112,6 +113,12 @@ class SurferPolicy(PreTrainedPolicy):
 
     @torch.no_grad()
     def select_action(self, batch: dict[str, Tensor]) -> Tensor:
+        """One action per call (see `_next_action`); remembered as the next prediction's previous action."""
+        action = self._next_action(batch)
+        self._previous_action = action
+        return action
+
+    def _next_action(self, batch: dict[str, Tensor]) -> Tensor:
         """One action per call. Every call adds the frame and state to the k-step history (the first
         one repeated after reset; with k=1 only the calls that predict encode their frame); a new chunk
         is predicted when the last one's first `n_action_steps` actions have been executed (every call
@@ -134,7 +141,7 @@ class SurferPolicy(PreTrainedPolicy):
             self._states.append(batch[OBS_STATE])
         if not self._action_queue:
             frames, states = torch.stack(list(self._frames), 1), torch.stack(list(self._states), 1)
-            head_out = self.model.predict_action(frames, states, text)
+            head_out = self.model.predict_action(frames, states, text, previous_action=self._previous_action)
             if self.config.use_scene_prediction and self.config.predict_scene_at_inference:
                 self._predicted_scene = self.model.predict_scene(frames, head_out, text)
             chunk = self.model.action_head.decode(head_out)
@@ -153,7 +160,8 @@ class SurferPolicy(PreTrainedPolicy):
     @torch.no_grad()
     def predict_action_chunk(self, batch: dict[str, Tensor]) -> Tensor:
         """Stateless prediction (B, chunk_size, A): images/state with a time axis (B, k, ...) are the history;
-        without one the single frame is repeated k times."""
+        without one the single frame is repeated k times. With previous_action_input the previous action
+        is a training-format batch's a_{t-1} (`split_previous_action`), or the mean action without one."""
         self.eval()
         k = self.config.n_obs_steps
         images = [batch[key] for key in self.image_keys]
@@ -167,7 +175,8 @@ class SurferPolicy(PreTrainedPolicy):
         text = self.model.encode_instruction(batch[OBS_LANGUAGE_TOKENS], batch[OBS_LANGUAGE_ATTENTION_MASK])
         frames = self.model.tokenize_frames([im[:, :k].flatten(0, 1) for im in images],
                                             text.repeat_interleave(k, 0)).unflatten(0, (b, k))
-        head_out = self.model.predict_action(frames, states[:, :k], text)
+        previous = split_previous_action(self.config, batch)[0] if ACTION in batch else None
+        head_out = self.model.predict_action(frames, states[:, :k], text, previous_action=previous)
         return self.model.action_head.decode(head_out)
 
     def quantize_for_cpu_inference(self) -> "SurferPolicy":
@@ -188,6 +197,20 @@ class SurferPolicy(PreTrainedPolicy):
         """For visualisation: (predicted, actual) tokens of frame t+1 for a training-format batch."""
         self.eval()
         return self.model.scene_prediction(batch, self._training_images(batch))
+
+
+def split_previous_action(config, batch: dict[str, Tensor]) -> tuple[Tensor | None, Tensor, Tensor | None]:
+    """A training batch's (a_{t-1} or None, a_t.. (B, chunk, A), their padding mask or None). With
+    previous_action_input the batch's actions start one step early (action_delta_indices); an a_{t-1}
+    before the episode's start is padding and becomes the mean action (zeros), as at inference."""
+    actions, pad = batch[ACTION], batch.get("action_is_pad")
+    if not config.previous_action_input:
+        return None, actions, pad
+    previous = actions[:, 0]
+    if pad is not None:
+        previous = previous.masked_fill(pad[:, :1], 0.0)
+        pad = pad[:, 1:]
+    return previous, actions[:, 1:], pad
 
 
 def load_matching_weights(model: nn.Module, path: str) -> dict[str, int]:
@@ -247,6 +270,8 @@ class SurferModel(nn.Module):
         self.null_text = nn.Parameter(torch.zeros(d))  # replaces a dropped instruction
 
         action_dim = config.action_feature.shape[0]
+        if config.previous_action_input:  # one more context token: a_{t-1}
+            self.previous_action_proj = nn.Linear(action_dim, d)
         self.action_predictor = ActionPredictor(config, action_dim)
         if config.target_loss_weight > 0:  # auxiliary: where the instruction's objects are (training only)
             head_in = d if config.target_head_input == "pooled" else self.tokens_per_frame * d
@@ -316,8 +341,10 @@ class SurferModel(nn.Module):
         """(B, k, T, D) frame tokens -> (B, k*T, D) decoder queries with positions."""
         return (frames + self.frame_pos + self.slot_pos).flatten(1, 2)
 
-    def predict_action(self, frames: Tensor, states: Tensor, text: Tensor, return_pooled: bool = False):
-        """E_ap(I_{t-k:t}, (P, S_{t-k:t})) -> action-head output (values or bin logits)."""
+    def predict_action(self, frames: Tensor, states: Tensor, text: Tensor, return_pooled: bool = False,
+                       previous_action: Tensor | None = None):
+        """E_ap(I_{t-k:t}, (P, S_{t-k:t})) -> action-head output (values or bin logits). `previous_action`
+        (B, A), normalised, is used with previous_action_input only; None there is the mean action."""
         if self.config.state_mask_dims:
             states = states.clone()
             states[..., list(self.config.state_mask_dims)] = 0.0  # the normalised mean: no information
@@ -325,7 +352,12 @@ class SurferModel(nn.Module):
             text_token = text + self.text_type + self.text_pos[: text.shape[1]]
         else:
             text_token = (text + self.text_type).unsqueeze(1)
-        context = torch.cat([text_token, self.state_encoder(states) + self.state_pos], dim=1)
+        context = [text_token, self.state_encoder(states) + self.state_pos]
+        if self.config.previous_action_input:
+            if previous_action is None:
+                previous_action = states.new_zeros(states.shape[0], self.previous_action_proj.in_features)
+            context.append(self.previous_action_proj(previous_action).unsqueeze(1))
+        context = torch.cat(context, dim=1)
         return self.action_predictor(self._queries(frames), context, return_pooled=return_pooled,
                                      instruction=text if text.ndim == 2 else None)
 
@@ -355,6 +387,8 @@ class SurferModel(nn.Module):
         states = states[:, :k]
         if self.training and self.config.state_noise_std > 0:
             states = states + torch.randn_like(states) * self.config.state_noise_std
+        if self.training and self.config.state_dropout > 0:  # the whole state hidden from some samples
+            states = states * (torch.rand(b, 1, 1, device=states.device) >= self.config.state_dropout)
         return frames, states, text
 
     def losses(self, batch: dict[str, Tensor], images: list[Tensor], next_is_pad: Tensor | None):
@@ -363,8 +397,9 @@ class SurferModel(nn.Module):
         if self.training and self.config.random_shift_pad:
             images = [random_shift(im, self.config.random_shift_pad) for im in images]
         frames, states, text = self._encode_batch(batch, images)
-        head_out, pooled = self.predict_action(frames, states, text, return_pooled=True)
-        target_action = batch[ACTION][:, : self.config.chunk_size]  # (B, chunk, A)
+        previous, actions, action_pad = split_previous_action(self.config, batch)
+        head_out, pooled = self.predict_action(frames, states, text, return_pooled=True, previous_action=previous)
+        target_action = actions[:, : self.config.chunk_size]  # (B, chunk, A)
         if target_action.shape[1] != head_out.shape[1]:  # MSE would broadcast one action over the chunk
             raise ValueError(f"the batch holds {target_action.shape[1]} action steps, chunk_size is "
                              f"{self.config.chunk_size}: build it with the policy's action_delta_indices")
@@ -379,8 +414,8 @@ class SurferModel(nn.Module):
         else:
             weights = per_dim.new_tensor(self.config.action_loss_weights)
             per_step = (per_dim * weights).sum(-1) / weights.sum()
-        if "action_is_pad" in batch:  # actions past the episode end do not count
-            valid_steps = (~batch["action_is_pad"][:, : self.config.chunk_size]).float()
+        if action_pad is not None:  # actions past the episode end do not count
+            valid_steps = (~action_pad[:, : self.config.chunk_size]).float()
         else:
             valid_steps = torch.ones_like(per_step)
         act = (per_step * valid_steps).sum(1) / valid_steps.sum(1).clamp_min(1.0)
@@ -434,5 +469,6 @@ class SurferModel(nn.Module):
     @torch.no_grad()
     def scene_prediction(self, batch: dict[str, Tensor], images: list[Tensor]) -> tuple[Tensor, Tensor]:
         frames, states, text = self._encode_batch(batch, images)
-        predicted = self.predict_scene(frames, self.predict_action(frames, states, text), text)
+        previous = split_previous_action(self.config, batch)[0]
+        predicted = self.predict_scene(frames, self.predict_action(frames, states, text, previous_action=previous), text)
         return predicted, self.target_tokens([im[:, self.config.n_obs_steps] for im in images], text)

@@ -343,7 +343,7 @@ def training_batch(ds: LeRobotDataset, indices, pre) -> dict:
 
 
 def fit(ckpt: str, root: str, first: int, n: int) -> None:
-    from lerobot.utils.constants import ACTION
+    from lerobot_surfer.modeling_surfer import split_previous_action
 
     lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", wrist_camera=_wrist(ckpt)), None)
     policy, pre = lp.policy, lp.processors["preprocessor"]
@@ -354,7 +354,7 @@ def fit(ckpt: str, root: str, first: int, n: int) -> None:
         batch = training_batch(ds, keep[start:start + 32], pre)
         with torch.inference_mode():
             pred.append(policy.predict_action_chunk(batch)[:, 0, :2])
-        true.append(batch[ACTION][:, 0, :2])
+        true.append(split_previous_action(policy.config, batch)[1][:, 0, :2])  # a_t, not a_{t-1}
     pred, true = torch.cat(pred), torch.cat(true)
     frame = torch.tensor([int(ds.hf_dataset[i]["frame_index"]) for i in keep])
     print(f"{ckpt}: episodes {first}..{first + n - 1} of {root}")

@@ -46,7 +46,7 @@ def skill_episodes(root: str, per_skill: int) -> dict[str, list[int]]:
 
 def chunk_errors(ckpt: str, root: str, episodes: list[int], every: int) -> torch.Tensor:
     """(frames, 7) squared errors averaged over each frame's unpadded chunk steps."""
-    from lerobot.utils.constants import ACTION
+    from lerobot_surfer.modeling_surfer import split_previous_action
 
     lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", wrist_camera=_wrist(ckpt)), None)
     policy, pre = lp.policy, lp.processors["preprocessor"]
@@ -57,7 +57,8 @@ def chunk_errors(ckpt: str, root: str, episodes: list[int], every: int) -> torch
         batch = training_batch(ds, keep[start:start + 32], pre)
         with torch.inference_mode():
             pred = policy.predict_action_chunk(batch)
-        out.append(chunk_mse(pred, batch[ACTION], batch["action_is_pad"]))
+        _, actions, is_pad = split_previous_action(policy.config, batch)  # a_t.. (not a_{t-1})
+        out.append(chunk_mse(pred, actions, is_pad))
     return torch.cat(out)
 
 

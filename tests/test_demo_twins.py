@@ -46,6 +46,17 @@ def test_the_other_gripper_command_in_the_same_state_is_a_twin_but_not_beside_it
     assert not demo_twins.episode_twins(state, action, 0.01, 0.005, 0.003)[1].any()
 
 
+def test_the_previous_command_removes_the_way_up_and_down_but_not_the_grasps_decision():
+    up = np.linspace(0.10, 0.18, 9)
+    state, action = path(np.concatenate([up, up[::-1][1:]]), 0.0)
+    z, _ = demo_twins.episode_twins(state, action, 0.01, 0.005, 0.003, same_previous=True)
+    assert not z.any()  # on the way up the last command was up, on the way down it was down
+    state, action = path(np.full(12, 0.1), np.r_[np.zeros(6), np.ones(6)])
+    _, grip = demo_twins.episode_twins(state, action, 0.01, 0.005, 0.003, same_previous=True)
+    assert grip[1:4].all()  # still closed after closed, or the first open after closed: a decision
+    assert not grip[7:].any()  # open after open: every closed frame followed a closed one
+
+
 def test_skill_table_reads_a_dataset_and_refuses_a_folder_that_is_not_one(tmp_path):
     with pytest.raises(SystemExit, match="seawave_episodes.jsonl"):
         demo_twins.skill_table(tmp_path, 0.01, 0.005, 0.003)

@@ -101,3 +101,24 @@ def test_masked_state_dimensions_do_not_change_the_action():
         assert not torch.allclose(policy.predict_action_chunk(batch), policy.predict_action_chunk(moved))
     with pytest.raises(ValueError, match="state_mask_dims"):
         SurferPolicy(tiny_config(state_mask_dims=(7,))[0])
+
+
+def test_state_dropout_hides_the_whole_state_from_some_training_samples_only():
+    torch.manual_seed(0)
+    cfg, meta = tiny_config(state_dropout=0.5, n_obs_steps=1, use_scene_prediction=False)
+    policy = SurferPolicy(cfg)
+    batch, _, _ = tiny_batch(cfg, meta, batch_size=8, indices=list(range(8)))
+    seen = []
+    policy.model.state_encoder.register_forward_hook(lambda m, inputs, out: seen.append(inputs[0]))
+    policy.train()
+    policy.forward(batch)
+    hidden = (seen[-1] == 0).flatten(1).all(1)
+    assert 0 < hidden.sum() < 8  # some samples see no state...
+    trained = seen[-1]
+    policy.eval()
+    policy.predict_action_chunk(batch)
+    assert not (seen[-1] == 0).flatten(1).all(1).any()  # inference always sees it
+    torch.testing.assert_close(trained[~hidden], seen[-1][~hidden])  # ...the others all of it
+    for bad in (1.0, -0.1):
+        with pytest.raises(ValueError, match="state_dropout"):
+            tiny_config(state_dropout=bad)

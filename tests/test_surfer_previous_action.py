@@ -1,0 +1,59 @@
+"""previous_action_input: AP sees a_{t-1}, read from the dataset in training and from the policy's
+own last action at inference (docs/EXPERIMENTS.md, series J)."""
+
+import torch
+from surfer_fixtures import tiny_batch, tiny_config
+
+from lerobot_surfer.modeling_surfer import SurferPolicy, split_previous_action
+
+IMG, STATE = "observation.images.front", "observation.state"
+TOKENS, MASK = "observation.language.tokens", "observation.language.attention_mask"
+
+
+def _policy(**overrides):
+    torch.manual_seed(0)
+    cfg, meta = tiny_config(n_obs_steps=1, use_scene_prediction=False, chunk_size=3, n_action_steps=2,
+                            previous_action_input=True, **overrides)
+    return SurferPolicy(cfg), cfg, meta
+
+
+def test_the_batch_starts_one_step_early_and_the_step_before_an_episode_is_the_mean_action():
+    policy, cfg, meta = _policy()
+    assert cfg.action_delta_indices == [-1, 0, 1, 2]
+    batch, _, _ = tiny_batch(cfg, meta, batch_size=3, indices=[0, 1, 2])  # frames 0-2 of episode 0
+    assert batch["action"].shape[1] == cfg.chunk_size + 1
+    previous, actions, pad = split_previous_action(cfg, batch)
+    assert torch.equal(previous[0], torch.zeros_like(previous[0]))  # frame 0 has no a_{-1}
+    torch.testing.assert_close(previous[1], actions[0, 0])  # frame 1's a_{t-1} is frame 0's a_t
+    torch.testing.assert_close(previous[2], actions[1, 0])
+    assert actions.shape[1] == pad.shape[1] == cfg.chunk_size
+
+
+def test_the_previous_action_reaches_the_prediction_and_is_trained():
+    policy, cfg, meta = _policy()
+    batch, _, _ = tiny_batch(cfg, meta, batch_size=2, indices=[3, 4])
+    other = dict(batch, action=batch["action"].clone())
+    other["action"][:, 0] += 2.0  # only a_{t-1} differs
+    with torch.no_grad():
+        assert not torch.allclose(policy.predict_action_chunk(batch), policy.predict_action_chunk(other))
+    policy.train()
+    loss, _ = policy.forward(batch)
+    loss.backward()
+    assert policy.model.previous_action_proj.weight.grad.abs().sum() > 0
+
+
+def test_select_action_feeds_back_its_own_last_action_and_reset_forgets_it():
+    policy, cfg, meta = _policy()
+    batch, _, _ = tiny_batch(cfg, meta, batch_size=1)
+    obs = {IMG: batch[IMG], STATE: batch[STATE], TOKENS: batch[TOKENS], MASK: batch[MASK]}
+    seen = []
+    predict = policy.model.predict_action
+    policy.model.predict_action = lambda *a, previous_action=None, **kw: (
+        seen.append(previous_action), predict(*a, previous_action=previous_action, **kw))[1]
+    policy.reset()
+    returned = [policy.select_action(obs) for _ in range(3)]  # predicts at calls 1 and 3
+    assert len(seen) == 2 and seen[0] is None
+    torch.testing.assert_close(seen[1], returned[1])  # the action executed just before
+    policy.reset()
+    policy.select_action(obs)
+    assert seen[2] is None
