@@ -57,9 +57,11 @@ def test_the_arm_follows_the_pushed_action_and_the_dataset_holds_the_clean_one(p
     moved = np.diff(states[:, :3], axis=0)  # the TCP's measured step after each action but the last
     k = np.flatnonzero(np.abs(pushes[:-1]).sum(1) > 0)
     assert len(k) >= 3
-    to_executed = np.linalg.norm(moved[k] - (actions[k, :3] + pushes[k, :3]), axis=1)
-    to_recorded = np.linalg.norm(moved[k] - actions[k, :3], axis=1)
-    assert np.median(to_executed) < 0.8 * np.median(to_recorded)  # the arm lags its target: not exact
+    # how far each pushed step took the TCP beyond the recorded (clean) command, along the push: the
+    # arm lags its target and meets the object and the table, so not all of it, but most steps and a
+    # good part (a recorded-only replay would give about 0)
+    along = ((moved[k] - actions[k, :3]) * pushes[k, :3]).sum(1) / np.linalg.norm(pushes[k, :3], axis=1)
+    assert (along > 0).mean() >= 0.75 and np.median(along) > 0.3 * SCALE, along
 
 
 def test_a_pushed_episode_replays_exactly_and_only_with_its_pushes(pushed):

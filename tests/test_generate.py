@@ -334,6 +334,22 @@ def test_a_multi_level_dataset_made_before_the_layout_change_is_not_resumed(tmp_
             assert _state(root, work, small(root, levels=levels).identity()) == (set(), 0)
 
 
+def test_a_dataset_demonstrated_by_an_earlier_expert_is_not_resumed(tmp_path):
+    """The experts' grip waits were cut from 6 and 4 control steps to 1 (skills/base.py GRIP_SETTLE):
+    resuming a dataset made before would mix two ways of demonstrating one scene."""
+    import json
+
+    from seawave_sim.datagen.generate import CONFIG_FILE, _state
+
+    root = tmp_path / "ds"
+    work = work_dir_for(root)
+    work.mkdir(parents=True)
+    old = small(root).identity()
+    del old["expert"]  # written before the key existed
+    (work / CONFIG_FILE).write_text(json.dumps(old))
+    with pytest.raises(ConfigError, match=r"'expert': \('grip-waits-6', 'grip-settle-1'\).*demonstrate differently"):
+        _state(root, work, small(root).identity())
+
 def test_a_lagging_video_encoder_drops_no_frame(tmp_path, monkeypatch):
     """LeRobot's streaming encoder drops a frame when its queue stays full for 0.1 s; on a busy
     machine that happened about once in 3000 episodes and shifted the rest of that video by a frame.

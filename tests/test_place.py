@@ -95,3 +95,32 @@ def test_carrying_the_target_forward_is_not_pushing_it(env, height):
     o = push.evaluate(sim, t, None)
     assert sim.grasped(t) and push.displacement(sim, t)[0] >= 0.10
     assert o.paper and not o.clean and "not held" in o.target_faults, o
+
+
+@pytest.mark.parametrize("skill", ["pick", "place"])
+def test_expert_moves_on_as_soon_as_the_fingers_are_still(env, skill):
+    """The fingers close within one control step; the expert waits GRIP_SETTLE steps and lifts. A
+    longer wait is a run of identical frames (the same hand, opening and object) asking first for
+    'wait' and then for 'lift', which only a timer tells apart."""
+    import dataclasses
+
+    from seawave_sim.policies import ScriptedExpert
+
+    spec = dataclasses.replace(SPEC, skill=skill, instruction=f"{skill} the cube")
+    obs, _ = env.reset(options={"episode_spec": spec})
+    expert = ScriptedExpert(env)
+    states, grips = [obs["agent_pos"].copy()], []
+    for _ in range(100):
+        a = expert.act(obs)
+        obs, _, term, trunc, info = env.step(a)
+        states.append(obs["agent_pos"].copy())
+        grips.append(a[6])
+        if term or trunc:
+            break
+    assert info["is_success"], env.episode_record
+    s = np.array(states)
+    closed = int(np.argmax(np.array(grips) < 0.5))  # the first command to close
+    assert s[closed + 1, 6] < s[closed, 6] - 0.01  # the fingers closed on that step...
+    assert np.abs(np.diff(s[closed + 1:closed + 4, 6])).max() < 0.002  # ...and then stay still
+    lifted = closed + 1 + int(np.argmax(s[closed + 1:, 2] > s[closed + 1, 2] + 0.005))
+    assert lifted - closed <= 3, (closed, lifted, s[closed:lifted + 1, [2, 6]])  # was 8 with a 6-step hold

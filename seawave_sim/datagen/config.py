@@ -70,9 +70,10 @@ class GenerateConfig:
 
     def identity(self) -> dict:
         from seawave_sim.scene_gen import layout_version
+        from seawave_sim.skills.base import EXPERT_VERSION
 
         d = asdict(self)
-        return {**{k: d[k] for k in IDENTITY_KEYS}, "layout": layout_version(self.levels)}
+        return {**{k: d[k] for k in IDENTITY_KEYS}, "layout": layout_version(self.levels), "expert": EXPERT_VERSION}
 
     def validate(self) -> GenerateConfig:
         def need(ok: bool, msg: str):

@@ -52,17 +52,24 @@ def _state(root: Path, work: Path, identity: dict):
     """(covered slots, kept so far) from the output dataset and the committed shards; refuses to
     resume with settings that would change the episodes."""
     from seawave_sim.scene_gen import LEGACY_LAYOUT, layout_version
+    from seawave_sim.skills.base import LEGACY_EXPERT
 
     prev = read_summary(root)
     saved = json.loads((work / CONFIG_FILE).read_text()) if (work / CONFIG_FILE).exists() else None
     for other in (prev and prev["identity"], saved):
         if other:  # datasets made before a key existed were made with its default
-            other = {**LEGACY_IDENTITY, "layout": layout_version(other.get("levels", [1]), LEGACY_LAYOUT), **other}
+            other = {**LEGACY_IDENTITY, "layout": layout_version(other.get("levels", [1]), LEGACY_LAYOUT),
+                     "expert": LEGACY_EXPERT, **other}
         if other and other != identity:
             diff = {k: (other.get(k), identity[k]) for k in identity if other.get(k) != identity[k]}
-            hint = ("the scene generator lays levels 2-4 out differently since these episodes were made "
-                    "(seawave_sim/scene_gen.py LAYOUT_VERSION): generate into another --root"
-                    if "layout" in diff else "use the same flags to resume, or another --root")
+            if "layout" in diff:
+                hint = ("the scene generator lays levels 2-4 out differently since these episodes were made "
+                        "(seawave_sim/scene_gen.py LAYOUT_VERSION): generate into another --root")
+            elif "expert" in diff:
+                hint = ("the experts demonstrate differently since these episodes were made "
+                        "(seawave_sim/skills/base.py EXPERT_VERSION): generate into another --root")
+            else:
+                hint = "use the same flags to resume, or another --root"
             raise ConfigError(f"{root} was generated with different settings {diff} (old, new); {hint}")
     covered, skipped = set(), set()
     if prev:

@@ -25,6 +25,16 @@ from seawave_sim.sim import UPRIGHT_DEG, Simulation
 
 DISTURB_DIST = 0.03  # m in the table plane: an object moved further than this was disturbed
 REST_SPEED = 0.05  # m/s: "still" / "at rest"
+# control steps an expert waits after a gripper command before it moves on: the fingers close or
+# open within one 10 Hz step (0.08 -> 0.025-0.065 m on the first step, then a few mm), and every frame
+# held after that is the same input asking for "wait" or "go", told apart only by a timer that a
+# one-frame policy cannot see (docs/EXPERIMENTS.md, series L of 2026-12-23)
+GRIP_SETTLE = 1
+GRIP_TIMEOUT = GRIP_SETTLE + 3  # steps: a grip that is not reached by then moves on regardless
+# Changes whenever the experts demonstrate the same scene differently: a dataset must not be resumed
+# across such a change (recorded in a generation's identity).
+EXPERT_VERSION = "grip-settle-1"
+LEGACY_EXPERT = "grip-waits-6"  # what datasets made before the version was recorded hold
 NO_TILT_TEMPLATES = ROUND_TEMPLATES  # balls, lying fruit and capsules roll: rolling in place is not toppling
 
 
