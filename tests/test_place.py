@@ -100,7 +100,7 @@ def test_carrying_the_target_forward_is_not_pushing_it(env, height):
 @pytest.mark.parametrize("skill", ["pick", "place"])
 def test_expert_moves_on_as_soon_as_the_fingers_are_still(env, skill):
     """The fingers close within one control step; the expert waits GRIP_SETTLE steps and lifts. A
-    longer wait is a run of identical frames (the same hand, opening and object) asking first for
+    longer wait is a run of near-identical frames (the same hand, opening and object) asking first for
     'wait' and then for 'lift', which only a timer tells apart."""
     import dataclasses
 
