@@ -272,5 +272,10 @@ def tallest(sim: Simulation, exclude=()) -> float:
     return max(hs, default=0.0)
 
 
+def grip_waypoint(pos: np.ndarray, yaw: float, grip: float, tol: float = 0.02) -> Waypoint:
+    """Stay at `pos` and command the gripper to `grip`; move on GRIP_SETTLE steps after it is reached
+    (GRIP_TIMEOUT steps at most)."""
+    return Waypoint(pos, yaw, grip, tol=tol, hold=GRIP_SETTLE, timeout=GRIP_TIMEOUT)
+
 def above(p: np.ndarray, z: float) -> np.ndarray:
     return np.array([p[0], p[1], z])

@@ -15,7 +15,7 @@ import numpy as np
 
 from seawave_sim.builder import CABINET, HANDLE
 from seawave_sim.control import rot_z
-from seawave_sim.skills.base import GRIP_SETTLE, GRIP_TIMEOUT, Skill, Waypoint, unmet
+from seawave_sim.skills.base import Skill, Waypoint, grip_waypoint, unmet
 
 OPEN_DEG, CLOSED_DEG = 80.0, 10.0
 WRONG_WAY_DEG = 10.0  # how far the door may first move away from the asked state
@@ -86,7 +86,7 @@ class _Door(Skill):
         th = np.radians(sim.door_angle())
         yield Waypoint(on_door(sim, hl, th, z + 0.1), grasp_yaw(th), half_open, tol=0.015)
         yield Waypoint(on_door(sim, hl, th, z), grasp_yaw(th), half_open, tol=0.005, hold=1, speed=0.5)
-        yield Waypoint(on_door(sim, hl, th, z), grasp_yaw(th), 0.0, tol=0.02, hold=GRIP_SETTLE, timeout=GRIP_TIMEOUT)
+        yield grip_waypoint(on_door(sim, hl, th, z), grasp_yaw(th), 0.0)
         sign = 1.0 if self.goal_deg > sim.door_angle() else -1.0
         for _ in range(40):  # closed loop on the hinge angle
             now = sim.door_angle()
@@ -95,7 +95,7 @@ class _Door(Skill):
             th = np.radians(now + sign * LEAD_DEG)
             yield Waypoint(on_door(sim, hl, th, z), grasp_yaw(th), 0.0, tol=0.01, speed=0.6, timeout=3)
         th = np.radians(sim.door_angle())
-        yield Waypoint(on_door(sim, hl, th, z), grasp_yaw(th), half_open, tol=0.03, hold=GRIP_SETTLE, timeout=GRIP_TIMEOUT)
+        yield grip_waypoint(on_door(sim, hl, th, z), grasp_yaw(th), half_open, tol=0.03)
         yield Waypoint(on_door(sim, hl, th, z + 0.08), grasp_yaw(th), half_open, tol=0.02, timeout=10)
 
 

@@ -12,8 +12,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from seawave_sim.skills.base import (GRIP_SETTLE, GRIP_TIMEOUT, REST_SPEED, Skill, Waypoint, _palm_clearance, above,
-                                     lift_height, object_grasp, tallest, unmet)
+from seawave_sim.skills.base import (REST_SPEED, Skill, Waypoint, _palm_clearance, above, grip_waypoint, lift_height,
+                                     object_grasp, tallest, unmet)
 
 NEAR_GAP = 0.10
 MIN_MOVE = 0.03
@@ -80,11 +80,11 @@ class MoveNear(Skill):
         safe = max(lift_height(sim, target), sim.table_z + tallest(sim, exclude=(target,)) + (grasp[2] - sim.table_z) + 0.04)
         yield Waypoint(above(grasp, safe), yaw, 1.0, tol=0.02)
         yield Waypoint(grasp, yaw, 1.0, tol=0.006, hold=1)
-        yield Waypoint(grasp, yaw, 0.0, tol=0.02, hold=GRIP_SETTLE, timeout=GRIP_TIMEOUT)
+        yield grip_waypoint(grasp, yaw, 0.0)
         yield Waypoint(above(grasp, safe), yaw, 0.0, tol=0.02)
         held_z = grasp[2]  # keep the grasp height relative to the table when lowering
         spot = drop_spot(sim, target, reference, yaw, held_z + 0.006)
         yield Waypoint(np.array([spot[0], spot[1], safe]), yaw, 0.0, tol=0.015)
         yield Waypoint(np.array([spot[0], spot[1], held_z + 0.006]), yaw, 0.0, tol=0.008, speed=0.5)
-        yield Waypoint(np.array([spot[0], spot[1], held_z + 0.006]), yaw, 1.0, tol=0.02, hold=GRIP_SETTLE, timeout=GRIP_TIMEOUT)
+        yield grip_waypoint(np.array([spot[0], spot[1], held_z + 0.006]), yaw, 1.0)
         yield Waypoint(np.array([spot[0], spot[1], safe]), yaw, 1.0, tol=0.02)

@@ -6,7 +6,7 @@ Paper: the target's lowest point >= 10 cm above the table. Clean: and it is held
 
 from __future__ import annotations
 
-from seawave_sim.skills.base import GRIP_SETTLE, GRIP_TIMEOUT, Skill, Waypoint, above, lift_height, object_grasp, unmet
+from seawave_sim.skills.base import Skill, Waypoint, above, grip_waypoint, lift_height, object_grasp, unmet
 
 LIFT_CLEARANCE = 0.10  # m, the paper's success condition
 
@@ -26,5 +26,5 @@ class Pick(Skill):
         safe = lift_height(sim, target)
         yield Waypoint(above(grasp, safe), yaw, 1.0, tol=0.02)
         yield Waypoint(grasp, yaw, 1.0, tol=0.006, hold=1)
-        yield Waypoint(grasp, yaw, 0.0, tol=0.02, hold=GRIP_SETTLE, timeout=GRIP_TIMEOUT)
+        yield grip_waypoint(grasp, yaw, 0.0)
         yield Waypoint(above(grasp, sim.table_z + sim.dims[target][2] + 0.16), yaw, 0.0, tol=0.015, hold=3)

@@ -14,8 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from seawave_sim.skills.base import (GRIP_SETTLE, GRIP_TIMEOUT, REST_SPEED, Skill, Waypoint, above, lift_height, object_grasp,
-                                     unmet)
+from seawave_sim.skills.base import REST_SPEED, Skill, Waypoint, above, grip_waypoint, lift_height, object_grasp, unmet
 
 MIN_LIFT = 0.05  # m the target's lowest point must have risen above the table
 MAX_TILT_DEG = 10.0
@@ -75,11 +74,12 @@ class Place(Skill):
         safe = lift_height(sim, target)
         yield Waypoint(above(grasp, safe), yaw, 1.0, tol=0.02)
         yield Waypoint(grasp, yaw, 1.0, tol=0.006, hold=1)
-        yield Waypoint(grasp, yaw, 0.0, tol=0.02, hold=GRIP_SETTLE, timeout=GRIP_TIMEOUT)
-        yield Waypoint(grasp + np.array([0.0, 0.0, HOLD_LIFT]), yaw, 0.0, tol=0.012, speed=0.4)  # gently; no pause at the top (a timer too)
+        yield grip_waypoint(grasp, yaw, 0.0)
+        # gently up, and straight back down: a pause at the top would be a timer too
+        yield Waypoint(grasp + np.array([0.0, 0.0, HOLD_LIFT]), yaw, 0.0, tol=0.012, speed=0.4)
         # set it down where its base meets the table again (the grasp may have slipped a little)
         tcp, _ = sim.controller.tcp_pose()
         down = tcp[2] - (sim.object_bottom_z(target) - sim.table_z) + 0.004
         yield Waypoint(above(tcp, down), yaw, 0.0, tol=0.006, hold=1, speed=0.5)
-        yield Waypoint(above(tcp, down), yaw, 1.0, tol=0.02, hold=GRIP_SETTLE, timeout=GRIP_TIMEOUT)
+        yield grip_waypoint(above(tcp, down), yaw, 1.0)
         yield Waypoint(above(tcp, down + 0.1), yaw, 1.0, tol=0.02, hold=2)
