@@ -39,7 +39,12 @@ class SurferConfig(PreTrainedConfig):
     """Surfer: action prediction (AP) + scene prediction (SP) world model.
 
     Args (grouped as below):
-        n_obs_steps: history length k; frames t-k+1..t are the queries of both decoders.
+        n_obs_steps: history length k; frames t-(k-1)s..t (every s-th, s = history_stride) are the
+            queries of both decoders.
+        history_stride: control steps between history frames. A frame one step back differs from
+            the current one by a few millimetres of motion; one a second back (10 at 10 Hz) shows
+            what the hand was doing, e.g. whether the object place holds was just grasped or has
+            been carried (lifting and setting down pass through the same states).
         vision_encoder: "clip" (pretrained CLIP vision tower, loaded by `vision_model_name`) or
             "cnn" (small conv net trained from scratch, for CPU).
         vision_model_name: Hub id or local folder of a CLIP checkpoint (full CLIPModel or vision-only).
@@ -175,6 +180,7 @@ class SurferConfig(PreTrainedConfig):
     """
 
     n_obs_steps: int = 3
+    history_stride: int = 1
 
     normalization_mapping: dict[str, NormalizationMode] = field(
         default_factory=lambda: {
@@ -281,11 +287,14 @@ class SurferConfig(PreTrainedConfig):
             "state_hidden_dim": self.state_hidden_dim,
             "token_learner_hidden_dim": self.token_learner_hidden_dim,
             "chunk_size": self.chunk_size, "n_action_steps": self.n_action_steps,
-            "action_experts": self.action_experts,
+            "action_experts": self.action_experts, "history_stride": self.history_stride,
         }
         for name, value in positive.items():
             if value < 1:
                 raise ValueError(f"`{name}` must be >= 1, got {value}.")
+        if self.history_stride > 1 and self.n_obs_steps == 1:
+            raise ValueError(f"`history_stride` ({self.history_stride}) spaces the frames of a history: it needs "
+                             f"`n_obs_steps` >= 2, got n_obs_steps=1.")
         if self.n_action_steps > self.chunk_size:
             raise ValueError(
                 f"`n_action_steps` ({self.n_action_steps}) must be <= `chunk_size` ({self.chunk_size}): "
@@ -426,8 +435,8 @@ class SurferConfig(PreTrainedConfig):
 
     @property
     def observation_delta_indices(self) -> list[int] | None:
-        # Frames t-k+1..t feed the model; t+1 is the scene-prediction target (padded past the end).
-        offsets = list(range(1 - self.n_obs_steps, 1))
+        # Frames t-(k-1)s..t feed the model; t+1 is the scene-prediction target (padded past the end).
+        offsets = list(range((1 - self.n_obs_steps) * self.history_stride, 1, self.history_stride))
         if self.use_scene_prediction:
             return offsets + [1]
         # One frame and no target frame: the dataset's own row, as ACT asks. A [0] window reads the

@@ -79,8 +79,10 @@ class SurferPolicy(PreTrainedPolicy):
 
     def reset(self):
         """Clear the observation history; call at every environment reset."""
-        self._frames: deque[Tensor] = deque(maxlen=self.config.n_obs_steps)
-        self._states: deque[Tensor] = deque(maxlen=self.config.n_obs_steps)
+        # every frame since (k-1)*stride steps ago; the history is every stride-th of them
+        span = (self.config.n_obs_steps - 1) * self.config.history_stride + 1
+        self._frames: deque[Tensor] = deque(maxlen=span)
+        self._states: deque[Tensor] = deque(maxlen=span)
         self._instruction: tuple[Tensor, Tensor] | None = None  # (tokens, embedding) of this episode
         self._action_queue: deque[Tensor] = deque(maxlen=self.config.n_action_steps)
         self._previous_action: Tensor | None = None  # the last action returned (normalised)
@@ -119,10 +121,11 @@ class SurferPolicy(PreTrainedPolicy):
         return action
 
     def _next_action(self, batch: dict[str, Tensor]) -> Tensor:
-        """One action per call. Every call adds the frame and state to the k-step history (the first
-        one repeated after reset; with k=1 only the calls that predict encode their frame); a new chunk
-        is predicted when the last one's first `n_action_steps` actions have been executed (every call
-        with the paper's single-step head)."""
+        """One action per call. Every call adds the frame and state to the history (every
+        history_stride-th of the last (k-1)*stride+1 feed the model; the first one repeated after
+        reset; with k=1 only the calls that predict encode their frame); a new chunk is predicted
+        when the last one's first `n_action_steps` actions have been executed (every call with the
+        paper's single-step head)."""
         if self.training:  # eval() walks every submodule: not on every env step
             self.eval()
         if self.config.n_obs_steps == 1 and self._action_queue and self._predicted_scene is None:
@@ -134,13 +137,15 @@ class SurferPolicy(PreTrainedPolicy):
             self.last_scene_error = (self._predicted_scene - actual).pow(2).mean(dim=(1, 2))
             self._predicted_scene = None
         if not self._frames:
-            self._frames.extend([frame] * self.config.n_obs_steps)
-            self._states.extend([batch[OBS_STATE]] * self.config.n_obs_steps)
+            self._frames.extend([frame] * self._frames.maxlen)
+            self._states.extend([batch[OBS_STATE]] * self._states.maxlen)
         else:
             self._frames.append(frame)
             self._states.append(batch[OBS_STATE])
         if not self._action_queue:
-            frames, states = torch.stack(list(self._frames), 1), torch.stack(list(self._states), 1)
+            every = self.config.history_stride
+            frames = torch.stack(list(self._frames)[::every], 1)
+            states = torch.stack(list(self._states)[::every], 1)
             head_out = self.model.predict_action(frames, states, text, previous_action=self._previous_action)
             if self.config.use_scene_prediction and self.config.predict_scene_at_inference:
                 self._predicted_scene = self.model.predict_scene(frames, head_out, text)

@@ -1,7 +1,7 @@
 """How often a demonstration asks for opposite actions in the same arm state, per skill.
 
     python scripts/demo_twins.py DATASET_ROOT [--position_cm=1.0] [--opening_mm=5.0] [--min_dz_mm=3.0]
-        [--same_previous_action] [--json=OUT]
+        [--same_previous_action] [--history_stride=S] [--json=OUT]
 
 A policy that sees one frame and no history (`n_obs_steps=1`) maps one input to one action. Where
 an expert's path goes back through a state it already passed with the opposite action (place:
@@ -15,7 +15,10 @@ gripper opening within `--opening_mm`, and either a z command of the other sign 
 files only (no video), a few seconds for 2000 episodes. `--same_previous_action` counts only the
 twins whose previous command is the same as the frame's (its z direction: up, down or still, and
 its gripper command): what stays contradictory for a policy given a_{t-1}
-(`--policy.previous_action_input`).
+(`--policy.previous_action_input`). `--history_stride=S` counts only the twins whose frame S steps
+earlier (the episode's first frame before it starts, as LeRobot pads) is also in the same state as
+the frame's own: what stays contradictory for a policy that also sees frame t-S
+(`--policy.n_obs_steps=2 --policy.history_stride=S`), the arm state standing in for the picture.
 """
 
 from __future__ import annotations
@@ -33,7 +36,7 @@ from seawave_sim.datagen.shards import EPISODES_FILE, read_jsonl
 
 
 def episode_twins(state: np.ndarray, action: np.ndarray, position: float, opening: float,
-                  min_dz: float, same_previous: bool = False) -> tuple[np.ndarray, np.ndarray]:
+                  min_dz: float, same_previous: bool = False, history: int = 0) -> tuple[np.ndarray, np.ndarray]:
     """Per frame: (has a z twin, has a gripper twin). state (T, 7): TCP xyz, rpy, opening (m);
     action (T, 7): TCP deltas, rotation deltas, gripper command (0 closed .. 1 open)."""
     n = len(state)
@@ -42,11 +45,15 @@ def episode_twins(state: np.ndarray, action: np.ndarray, position: float, openin
     # the previous command's class: z up / down / still, gripper open / closed; none at the first frame
     prev_z = np.r_[2, (np.sign(action[:-1, 2]) * (np.abs(action[:-1, 2]) >= min_dz))]
     prev_grip = np.r_[2, action[:-1, 6] > 0.5]
+    back = state[np.maximum(np.arange(n) - history, 0)]  # frame t-history, padded with the first
     for i in range(n):
         same = (np.linalg.norm(state[:, :3] - state[i, :3], axis=1) < position) \
             & (np.abs(state[:, 6] - state[i, 6]) < opening)
         if same_previous:
             same &= (prev_z == prev_z[i]) & (prev_grip == prev_grip[i])
+        if history:
+            same &= (np.linalg.norm(back[:, :3] - back[i, :3], axis=1) < position) \
+                & (np.abs(back[:, 6] - back[i, 6]) < opening)
         same[max(0, i - 2): i + 3] = False  # its neighbours differ by one step of motion, not by phase
         z_twin[i] = moving[i] and np.any(same & moving & (np.sign(action[:, 2]) != np.sign(action[i, 2])))
         grip_twin[i] = np.any(same & (np.abs(action[:, 6] - action[i, 6]) > 0.5))
@@ -54,7 +61,7 @@ def episode_twins(state: np.ndarray, action: np.ndarray, position: float, openin
 
 
 def skill_table(root: Path, position: float, opening: float, min_dz: float,
-                same_previous: bool = False) -> dict[str, dict[str, int]]:
+                same_previous: bool = False, history: int = 0) -> dict[str, dict[str, int]]:
     files = sorted(root.glob("data/*/*.parquet"))
     meta_path = root / "meta" / EPISODES_FILE
     if not files or not meta_path.exists():
@@ -68,7 +75,7 @@ def skill_table(root: Path, position: float, opening: float, min_dz: float,
                                                                 episodes_with=0))
     for ep in np.unique(episodes):
         m = episodes == ep
-        z, g = episode_twins(states[m], actions[m], position, opening, min_dz, same_previous)
+        z, g = episode_twins(states[m], actions[m], position, opening, min_dz, same_previous, history)
         row = table[skills[int(ep)]]
         row["frames"] += int(m.sum())
         row["z"] += int(z.sum())
@@ -87,10 +94,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--min_dz_mm", type=float, default=3.0)
     parser.add_argument("--same_previous_action", action="store_true",
                         help="a twin must also follow the same previous command (z direction, gripper)")
+    parser.add_argument("--history_stride", type=int, default=0,
+                        help="a twin's frame this many steps earlier must also be in the same state (0: not asked)")
     parser.add_argument("--json", type=Path, default=None, help="also write the table here")
     args = parser.parse_args(argv)
+    if args.history_stride < 0:
+        parser.error(f"--history_stride must be >= 0 (0: no history frame), got {args.history_stride}")
     table = skill_table(args.root, args.position_cm / 100, args.opening_mm / 1000, args.min_dz_mm / 1000,
-                        args.same_previous_action)
+                        args.same_previous_action, args.history_stride)
     print("| skill | frames | with a z twin | with a gripper twin | either | episodes with one |")
     print("|---|---|---|---|---|---|")
     for skill, r in table.items():

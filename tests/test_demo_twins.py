@@ -57,6 +57,18 @@ def test_the_previous_command_removes_the_way_up_and_down_but_not_the_grasps_dec
     assert not grip[7:].any()  # open after open: every closed frame followed a closed one
 
 
+def test_a_frame_a_second_back_tells_the_lift_from_the_set_down():
+    # place's shape: open descent onto the object, close, up, straight back down, open
+    zs = np.r_[np.linspace(0.20, 0.10, 6), [0.10, 0.10], np.linspace(0.11, 0.18, 8), np.linspace(0.17, 0.10, 8)]
+    grip = np.r_[np.ones(6), np.zeros(len(zs) - 7), 1.0]
+    state, action = path(zs, grip)
+    state[:7, 6] = 0.08  # open until the close
+    z, g = demo_twins.episode_twins(state, action, 0.01, 0.005, 0.003)
+    assert z.sum() >= 8 and g[-1]  # one frame: the way up and down, and the release, have twins
+    z, g = demo_twins.episode_twins(state, action, 0.01, 0.005, 0.003, history=10)
+    assert not z.any() and not g.any()  # ten steps back: open and low on the way up, closed on the way down
+
+
 def test_skill_table_reads_a_dataset_and_refuses_a_folder_that_is_not_one(tmp_path):
     with pytest.raises(SystemExit, match="seawave_episodes.jsonl"):
         demo_twins.skill_table(tmp_path, 0.01, 0.005, 0.003)

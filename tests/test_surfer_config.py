@@ -108,6 +108,14 @@ def test_delta_indices_cover_history_and_next_frame():
     assert cfg.reward_delta_indices is None
     # Without scene prediction, frame t+1 is not needed.
     assert SurferConfig(device="cpu", use_scene_prediction=False).observation_delta_indices == [-2, -1, 0]
+    # a history spaced by history_stride steps
+    assert SurferConfig(device="cpu", n_obs_steps=2, history_stride=10,
+                        use_scene_prediction=False).observation_delta_indices == [-10, 0]
+    assert SurferConfig(device="cpu", n_obs_steps=3, history_stride=4).observation_delta_indices == [-8, -4, 0, 1]
+    with pytest.raises(ValueError, match=r"`history_stride` \(10\) .* needs `n_obs_steps` >= 2"):
+        SurferConfig(device="cpu", n_obs_steps=1, history_stride=10)
+    with pytest.raises(ValueError, match=r"`history_stride` must be >= 1, got 0"):
+        SurferConfig(device="cpu", history_stride=0)
 
 
 def test_training_presets():

@@ -128,23 +128,26 @@ def _episode(cfg, meta, pre):
     return [pre({IMG: ds[i][IMG], STATE: ds[i][STATE], "task": ds[i]["task"]}) for i in range(12)]
 
 
-def test_select_action_keeps_k_step_history_over_an_episode():
-    policy, cfg, meta = _policy()
+@pytest.mark.parametrize("stride", [1, 3])
+def test_select_action_keeps_k_step_history_over_an_episode(stride):
+    policy, cfg, meta = _policy(history_stride=stride)
     _, pre, post = tiny_batch(cfg, meta, batch_size=1)
     steps = _episode(cfg, meta, pre)
     k = cfg.n_obs_steps
+    assert k >= 2 and len(steps) > (k - 1) * stride + 1  # the history fills, then slides
 
     policy.reset()
     actions = []
     for t, obs in enumerate(steps):
         action = policy.select_action(obs)
         assert action.shape == (1, 7)
-        hist = [steps[max(j, 0)] for j in range(t - k + 1, t + 1)]  # first frame repeated at the start
+        # every stride-th frame back; the first frame repeated at the start, as the dataset pads
+        hist = [steps[max(j, 0)] for j in range(t - (k - 1) * stride, t + 1, stride)]
         explicit = dict(obs, **{IMG: torch.stack([h[IMG] for h in hist], 1),
                                 STATE: torch.stack([h[STATE] for h in hist], 1)})
         torch.testing.assert_close(action, policy.predict_action_chunk(explicit)[:, 0])
         actions.append(post(action))
-    assert len(policy._frames) == k
+    assert len(policy._frames) == (k - 1) * stride + 1
     assert not torch.allclose(actions[0], actions[-1])
 
     policy.reset()  # a new episode starts from an empty history
