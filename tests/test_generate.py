@@ -350,6 +350,7 @@ def test_a_dataset_demonstrated_by_an_earlier_expert_is_not_resumed(tmp_path):
     with pytest.raises(ConfigError, match=r"'expert': \('grip-waits-6', 'grip-settle-1'\).*demonstrate differently"):
         _state(root, work, small(root).identity())
 
+
 def test_a_lagging_video_encoder_drops_no_frame(tmp_path, monkeypatch):
     """LeRobot's streaming encoder drops a frame when its queue stays full for 0.1 s; on a busy
     machine that happened about once in 3000 episodes and shifted the rest of that video by a frame.

@@ -277,5 +277,6 @@ def grip_waypoint(pos: np.ndarray, yaw: float, grip: float, tol: float = 0.02) -
     (GRIP_TIMEOUT steps at most)."""
     return Waypoint(pos, yaw, grip, tol=tol, hold=GRIP_SETTLE, timeout=GRIP_TIMEOUT)
 
+
 def above(p: np.ndarray, z: float) -> np.ndarray:
     return np.array([p[0], p[1], z])
