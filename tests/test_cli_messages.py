@@ -4,6 +4,7 @@ a clear error for a --policy.path folder that does not exist, outputs that never
 tracked files by default."""
 
 import json
+import os
 import shutil
 import socket
 import subprocess
@@ -303,3 +304,16 @@ def test_help_answers_before_torch_loads(argv):
     p = subprocess.run([sys.executable, *argv], cwd=REPO, capture_output=True, text=True, timeout=60)
     assert p.returncode == 0, p.stderr[-2000:]
     assert "--protocol_seed" in p.stdout or "Why a trained checkpoint fails" in p.stdout
+
+
+def test_bench_cnn_refuses_bad_widths_and_prices_each_width_it_is_given():
+    script = str(REPO / "benchmarks/bench_cnn.py")
+    bad = subprocess.run([sys.executable, script, "--channels", "16,x"], capture_output=True, text=True,
+                         timeout=120, check=False)
+    assert bad.returncode == 2 and "comma-separated channel widths" in bad.stderr and "| cnn_channels" not in bad.stdout
+    ok = subprocess.run([sys.executable, script, "--channels", "8,16", "4,8", "--batch", "2", "--image_size", "16",
+                         "--rounds", "1", "--calls", "1"], capture_output=True, text=True, timeout=120, check=False,
+                        env={**os.environ, "OMP_NUM_THREADS": "1"})
+    assert ok.returncode == 0, ok.stderr
+    rows = [line for line in ok.stdout.splitlines() if line.startswith("| [")]
+    assert [r.split(" | ")[0] for r in rows] == ["| [8, 16]", "| [4, 8]"] and rows[0].endswith("| 1.00 |")
