@@ -24,7 +24,8 @@ def widths(text: str) -> tuple[int, ...]:
     try:
         out = tuple(int(c) for c in text.split(","))
     except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r}: expected comma-separated channel widths, e.g. 16,32,64,128")
+        raise argparse.ArgumentTypeError(
+            f"{text!r}: expected comma-separated channel widths, e.g. 16,32,64,128") from None
     if not out or min(out) < 1:
         raise argparse.ArgumentTypeError(f"{text!r}: channel widths must be positive")
     return out
