@@ -57,9 +57,10 @@ class SurferConfig(PreTrainedConfig):
             embedding, CLIP's EOS token or MiniLM's mean) or "sequence" (the text encoder's
             contextual token embeddings, every one of the tokenizer_max_length positions with a
             learned position; padding positions are kept, as the encoder computed them from the
-            words). A mean-pooled sentence embedding barely says which object plays which role:
-            MiniLM gives "move orange near sticky notes" and "move sticky notes near orange"
-            cosine 0.985. film_instruction and scene_condition="instruction" need "pooled".
+            words). A mean-pooled sentence embedding keeps the roles small but readable: MiniLM
+            gives "move orange near sticky notes" and "move sticky notes near orange" cosine
+            0.985, yet a linear read names the object to move in 98 % of held-out pairs
+            (scripts/probe_roles.py). film_instruction and scene_condition="instruction" need "pooled".
         freeze_*/lr_scale_*: per-part freezing and learning-rate multipliers. A frozen text encoder
             caches instruction embeddings (one instruction per episode).
         cnn_strides: the stride of each CNN stage (None: 2 everywhere, a 6x6 feature map at 96 px).
