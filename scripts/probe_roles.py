@@ -88,18 +88,17 @@ def main() -> None:
     args = parser.parse_args()
     if args.steps < 1:
         parser.error(f"--steps must be >= 1, got {args.steps}")
-    from transformers import AutoModel, AutoTokenizer
-
-    from lerobot_surfer.encoders import resolve_pretrained_path
+    from lerobot_surfer.configuration_surfer import SurferConfig
+    from lerobot_surfer.encoders import TextEncoder
+    from lerobot_surfer.processor_surfer import SurferTokenizerProcessorStep
 
     names = level1_names()
     texts, labels, held_out = role_sentences(names)
-    path = resolve_pretrained_path(args.model)
-    tokens = AutoTokenizer.from_pretrained(path)(texts, padding="max_length", max_length=32, truncation=True,
-                                                 return_tensors="pt")
-    with torch.no_grad():
-        seq = AutoModel.from_pretrained(path).eval()(**tokens).last_hidden_state
+    # the policy's own tokenizer step and text encoder: what the probe reads is what the policy gets
+    step = SurferTokenizerProcessorStep(tokenizer_name=args.model, max_length=SurferConfig.tokenizer_max_length)
+    tokens = step._tokenize_text(texts)
     mask = tokens["attention_mask"].bool()
+    seq = TextEncoder(args.model, frozen=True, sequence=True)(tokens["input_ids"], mask)
     pooled = mean_pool(seq, mask)
     a_b, b_a = texts.index(f"move {names[0]} near {names[1]}"), texts.index(f"move {names[1]} near {names[0]}")
     print(f"{len(names)} names, {len(texts)} sentences, {int(held_out.sum())} held out (both orders of "
