@@ -59,9 +59,44 @@ distractor or their midpoint), and how often a constant answer (these scenes' me
 import re
 import sys
 
-if __name__ == "__main__" and sys.argv[1:2] in (["--help"], ["-h"]):  # answered before torch and LeRobot load
-    print(__doc__)
-    sys.exit(0)
+USAGE = {  # command -> its positional arguments, as the docstring lists them ([optional])
+    "consistency": ("CKPT", "DATASET_ROOT", "EPISODE"),
+    "reach": ("CKPT", "SKILL", "N", "IMAGE_SIZE"),
+    "stages": ("CKPT", "SKILL", "N", "IMAGE_SIZE", "[PROTOCOL_SEED]"),
+    "fit": ("CKPT", "DATASET_ROOT", "FIRST_EPISODE", "N_EPISODES"),
+    "direction": ("CKPT", "N", "IMAGE_SIZE"),
+    "roles": ("CKPT", "N", "IMAGE_SIZE"),
+    "gripper": ("CKPT", "SKILL", "N", "IMAGE_SIZE"),
+    "grads": ("CKPT", "DATASET_ROOT"),
+    "where": ("CKPT", "SKILL", "N", "IMAGE_SIZE", "[DATASET_ROOT]"),
+}
+INTEGERS = {"EPISODE", "N", "IMAGE_SIZE", "PROTOCOL_SEED", "FIRST_EPISODE", "N_EPISODES"}
+
+
+def check_args(argv: list[str]) -> None:
+    """Refuse a bad command line, naming what is valid, before torch and LeRobot load (8-18 s)."""
+    from seawave_sim.scene import SKILLS
+
+    if not argv or argv[0] not in USAGE:
+        sys.exit(f"diagnose_policy.py: the first argument is one of {', '.join(USAGE)} (or --help); "
+                 f"got {argv[0] if argv else 'nothing'!r}")
+    names = USAGE[argv[0]]
+    args = [a for a in argv[1:] if not a.startswith("--")]
+    usage = f"usage: diagnose_policy.py {argv[0]} {' '.join(names)}"
+    if not sum(not n.startswith("[") for n in names) <= len(args) <= len(names):
+        sys.exit(f"{usage}; got {len(args)} argument(s): {args}")
+    for name, value in zip((n.strip("[]") for n in names), args):
+        if name in INTEGERS and not value.isdigit():
+            sys.exit(f"{usage}; {name} is a whole number, got {value!r}")
+        if name == "SKILL" and value not in SKILLS:
+            sys.exit(f"{usage}; SKILL is one of {', '.join(SKILLS)}, got {value!r}")
+
+
+if __name__ == "__main__":  # answered before torch and LeRobot load
+    if sys.argv[1:2] in (["--help"], ["-h"]):
+        print(__doc__)
+        sys.exit(0)
+    check_args(sys.argv[1:])
 
 import gymnasium as gym  # noqa: E402
 import numpy as np  # noqa: E402
@@ -520,9 +555,6 @@ def grads(ckpt: str, root: str) -> None:
 
 
 if __name__ == "__main__":
-    if len(sys.argv) < 2 or sys.argv[1] not in ("consistency", "reach", "stages", "fit", "direction", "roles",
-                                                 "gripper", "grads", "where"):
-        sys.exit(__doc__)
     if sys.argv[1] == "where":
         opts = [a for a in sys.argv[6:] if a.startswith("--level=")]
         rest = [a for a in sys.argv[6:] if a not in opts]

@@ -306,6 +306,20 @@ def test_help_answers_before_torch_loads(argv):
     assert "--protocol_seed" in p.stdout or "Why a trained checkpoint fails" in p.stdout
 
 
+@pytest.mark.parametrize("args, says", [
+    (["gripper", "ckpt", "grasp", "12", "96"], "SKILL is one of pick, place, move_near"),
+    (["stages", "ckpt", "pick", "twelve", "96"], "N is a whole number, got 'twelve'"),
+    (["fit", "ckpt", "root", "0"], "fit CKPT DATASET_ROOT FIRST_EPISODE N_EPISODES; got 3 argument(s)"),
+    (["bogus"], "the first argument is one of consistency, reach, stages"),
+])
+def test_diagnose_policy_refuses_a_bad_command_line_before_torch_loads(args, says):
+    code = ("import runpy, sys; sys.argv = ['diagnose_policy.py', *sys.argv[1:]]\n"
+            "try:\n    runpy.run_path('scripts/diagnose_policy.py', run_name='__main__')\n"
+            "except SystemExit as e:\n    assert 'torch' not in sys.modules; raise")
+    p = subprocess.run([sys.executable, "-c", code, *args], cwd=REPO, capture_output=True, text=True, timeout=60)
+    assert p.returncode == 1 and says in p.stderr, p.stderr[-2000:]
+
+
 def test_bench_cnn_refuses_bad_widths_and_prices_each_width_it_is_given():
     script = str(REPO / "benchmarks/bench_cnn.py")
     bad = subprocess.run([sys.executable, script, "--channels", "16,x"], capture_output=True, text=True,
