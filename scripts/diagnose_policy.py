@@ -301,6 +301,9 @@ def gripper(ckpt: str, skill: str, n: int, size: int) -> None:
           f"quantiles 5/25/50/75/95 {np.round(np.quantile(g, [0.05, 0.25, 0.5, 0.75, 0.95]), 2).tolist()}")
 
 
+RISE_STEPS = 5  # control steps after the first grasp over which the hand's rise is measured (the expert lifts after 1)
+
+
 class StageTrace(gym.Wrapper):
     """Records, every control step, the physics state a grasping skill's stages are judged on."""
 
@@ -322,7 +325,8 @@ class StageTrace(gym.Wrapper):
         self.trace.append([s.grasped(t), s.object_bottom_z(t) - s.table_z, s.touching(t, "gripper"),
                            s.on_table(t), gap(s, t, r) if r is not None else np.nan, moved(t), s.object_tilt(t),
                            s.grasped(r) if r is not None else np.nan,  # the wrong object of the two named
-                           moved(r) if r is not None else np.nan])
+                           moved(r) if r is not None else np.nan,
+                           s.controller.tcp_pose()[0][2] - s.table_z])
 
 
 def stages(ckpt: str, skill: str, n: int, size: int, protocol_seed: int | None = None) -> None:
@@ -332,21 +336,29 @@ def stages(ckpt: str, skill: str, n: int, size: int, protocol_seed: int | None =
     env_cfg = SeaWaveEnvConfig(task="level_1", image_size=size, wrist_camera=wrist)
     for name in ("expert", ckpt):
         lp = pol.load_policy(name, env_cfg, None)
-        print(f"{lp.label} {skill}: per episode, first step grasped / max lift cm / set down on the table after "
-              "the lift / released at the end / final gap cm (move_near) / moved cm / tilt deg / success")
-        counts = stage_counts(lp, specs, size, wrist, verbose=True)
-        print(f"  {lp.label}: " + ", ".join(f"{k} {v}/{len(specs)}" for k, v in counts.items()))
+        print(f"{lp.label} {skill}: per episode, first step grasped / hand's rise cm in the {RISE_STEPS} steps "
+              "after it / max lift cm / set down on the table after the lift / released at the end / final gap cm "
+              "(move_near) / moved cm / tilt deg / success")
+        rises = []
+        counts = stage_counts(lp, specs, size, wrist, verbose=True, rises=rises)
+        print(f"  {lp.label}: " + ", ".join(f"{k} {v}/{len(specs)}" for k, v in counts.items())
+              + (f"; the hand's rise after the grasp, median {100 * np.median(rises):.1f} cm" if rises else ""))
 
 
-def stage_counts(lp, specs, size: int, wrist: bool, verbose: bool = False) -> dict[str, int]:
+def stage_counts(lp, specs, size: int, wrist: bool, verbose: bool = False, rises: list | None = None) -> dict[str, int]:
     """How many of `specs` (grasping-skill episodes) `lp` takes through each stage, judged on the
-    physics state StageTrace records every control step."""
+    physics state StageTrace records every control step. `rises`, if given, gets for each grasped
+    episode how far the hand (TCP) rose in the RISE_STEPS control steps after the first grasp: a
+    hand that hovers there (place and move_near, series AC) averages the way up and the way down."""
     kind = None if lp.kind == "checkpoint" else lp.kind
     counts = dict(grasped=0, lifted_5cm=0, set_down=0, released=0, success=0)
     for spec in specs:
         tr, rec = _traced_rollout(StageTrace, lp, kind, spec, size, wrist)
-        grasped, lift, held, on_table, gaps, moved, tilt, ref_grasped, ref_moved = tr.T
+        grasped, lift, held, on_table, gaps, moved, tilt, ref_grasped, ref_moved, tcp_z = tr.T
         g = int(np.argmax(grasped > 0)) if grasped.any() else None
+        rise = None if g is None else float(tcp_z[g:g + RISE_STEPS + 1].max() - tcp_z[g])
+        if rise is not None and rises is not None:
+            rises.append(rise)
         top = int(lift.argmax())
         set_down = bool(lift.max() >= 0.05 and on_table[top:].any())
         released = not held[-1]
@@ -354,7 +366,8 @@ def stage_counts(lp, specs, size: int, wrist: bool, verbose: bool = False) -> di
                      ("released", released and g is not None), ("success", bool(rec["success"]))):
             counts[k] += int(v)
         if verbose:
-            print(f"   {spec.target:14s} {g if g is not None else '-':>3} {100 * lift.max():5.1f} {set_down!s:5} "
+            print(f"   {spec.target:14s} {g if g is not None else '-':>3} "
+                  f"{'    -' if rise is None else f'{100 * rise:5.1f}'} {100 * lift.max():5.1f} {set_down!s:5} "
                   f"{released!s:5} {100 * gaps[-1]:6.1f} {100 * moved[-1]:5.1f} {tilt[-1]:5.1f} {rec['success']} "
                   f"({len(tr) - 1} steps)" + ("" if spec.reference is None else
                   f"; reference {spec.reference}: grasped {bool(np.nan_to_num(ref_grasped).any())}, "

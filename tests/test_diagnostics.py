@@ -46,10 +46,14 @@ def test_stage_counts_follow_the_expert_through_a_place_episode_and_not_a_random
     size = 32
     spec = next(s for s in protocol_episodes("level_1", 95, image_size=size) if s.skill == "place")
     env_cfg = SeaWaveEnvConfig(task="level_1", image_size=size)
-    expert = diagnose_policy.stage_counts(pol.load_policy("expert", env_cfg, None), [spec], size, False)
+    rises = []
+    expert = diagnose_policy.stage_counts(pol.load_policy("expert", env_cfg, None), [spec], size, False, rises=rises)
     assert expert == dict(grasped=1, lifted_5cm=1, set_down=1, released=1, success=1)
-    rand = diagnose_policy.stage_counts(pol.load_policy("random", env_cfg, None), [spec], size, False)
+    assert len(rises) == 1 and rises[0] > 0.03, rises  # the expert's hand rises right after its grasp
+    rises = []
+    rand = diagnose_policy.stage_counts(pol.load_policy("random", env_cfg, None), [spec], size, False, rises=rises)
     assert rand["lifted_5cm"] == 0 and rand["set_down"] == 0 and rand["success"] == 0
+    assert len(rises) == rand["grasped"]  # one rise per grasped episode, none otherwise
 
 
 def test_probe_binding_counts_an_estimate_as_binding_only_when_nearest_the_named_object(tmp_path):
