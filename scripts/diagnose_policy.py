@@ -22,7 +22,8 @@ expert and checkpoint: how far each episode gets through grasp -> lift -> set do
 physics state every control step (both fingers on the target, its lowest point above the table,
 contact with the gripper, and for move_near the gap to the reference object and whether the
 reference, the other object named, was grasped or moved instead), so a 0 % skill says which stage
-it stops at.
+it stops at; and how far the hand rises in the 5 steps after the grasp (a hand that hovers there
+answers the way up and the way down with their mean: series AC).
 `fit`: the checkpoint's predicted action chunks against the demonstrations' on N episodes of a
 dataset (training data, or a held-out dataset of the same task), as the fraction of the x-y action
 variance left unexplained (1 - R^2, normalised units, the first chunk step) over the approach frames
