@@ -57,6 +57,12 @@ def differences(frame, c: int, down: int | None) -> dict[str, float]:
     return out
 
 
+def _median(found: list[dict[str, float]], key: str) -> float | None:
+    """The median of `key` over the episodes that have it (None if none has: pick's way down)."""
+    values = [f[key] for f in found if key in f]
+    return float(np.median(values)) if values else None
+
+
 def skill_table(root: Path, skills: list[str], episodes: int, camera: str) -> dict[str, dict[str, float]]:
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
@@ -82,12 +88,8 @@ def skill_table(root: Path, skills: list[str], episodes: int, camera: str) -> di
             at = grasp_frames(z, grip)
             if at is not None:
                 found.append(differences(lambda i: ds[a + i][key].numpy(), *at))
-        def med(k: str) -> float | None:
-            values = [f[k] for f in found if k in f]
-            return float(np.median(values)) if values else None
-
         table[skill] = {"episodes": len(found), "way_down_found": sum("way_down" in f for f in found),
-                        **{k: med(k) for k in ("close", "next", "way_down")}}
+                        **{k: _median(found, k) for k in ("close", "next", "way_down")}}
     return table
 
 
