@@ -99,7 +99,6 @@ if __name__ == "__main__":  # answered before torch and LeRobot load
         sys.exit(0)
     check_args(sys.argv[1:])
 
-import gymnasium as gym  # noqa: E402
 import numpy as np  # noqa: E402
 import torch  # noqa: E402
 
@@ -107,39 +106,17 @@ from seawave_sim.threads import configure_threads  # noqa: E402
 
 configure_threads()
 
-import lerobot.scripts.lerobot_eval as le  # noqa: E402
 from lerobot.datasets.lerobot_dataset import LeRobotDataset  # noqa: E402
-from lerobot.envs.utils import freeze_after_episode_end, preprocess_observation  # noqa: E402
+from policy_traces import (  # noqa: E402
+    RISE_STEPS, GripperTrace, Trace, fresh_actions, observation_batch, reads_wrist, stage_counts,
+    traced_rollout)
 
 from seawave_sim.benchmark import policies as pol  # noqa: E402
-from seawave_sim.benchmark.policies import Driver  # noqa: E402
 from seawave_sim.benchmark.protocol import protocol_episodes  # noqa: E402
 from seawave_sim.datagen.replay import episode_records  # noqa: E402
 from seawave_sim.env import SeaWaveEnv  # noqa: E402
 from seawave_sim.lerobot_env import SeaWaveEnvConfig  # noqa: E402
 from seawave_sim.scene import EpisodeSpec  # noqa: E402
-from seawave_sim.skills.move_near import gap  # noqa: E402
-
-def _batch(obs: dict) -> dict:
-    """One env observation (every camera it renders) as LeRobot's rollout hands it to the policy."""
-    return preprocess_observation({"pixels": {k: v[None] for k, v in obs["pixels"].items()},
-                                   "agent_pos": obs["agent_pos"][None]})
-
-
-def _fresh_actions(lp, obs: dict, task: str, n: int = 5) -> np.ndarray:
-    """The first n actions (env units) of a chunk predicted afresh from one observation, through the
-    checkpoint's processors (its action queue untouched)."""
-    pre, post, env_pre = (lp.processors[k] for k in ("preprocessor", "postprocessor", "env_preprocessor"))
-    o = _batch(obs)
-    o["task"] = [task]
-    with torch.inference_mode():
-        chunk = lp.policy.predict_action_chunk(pre(env_pre(o)))
-    return np.stack([post(chunk[:, j]).squeeze(0).numpy() for j in range(min(n, chunk.shape[1]))])
-
-
-def _wrist(ckpt: str) -> bool:
-    """Whether the checkpoint reads the hand camera (then the env must render it)."""
-    return "wrist" in pol.camera_inputs(ckpt)
 
 
 def consistency(ckpt: str, root: str, ep: int) -> None:
@@ -148,7 +125,7 @@ def consistency(ckpt: str, root: str, ep: int) -> None:
     record = episode_records(root)[ep]
     spec = EpisodeSpec.from_dict(record["spec"])
     size = spec.scene.camera.width
-    wrist = _wrist(ckpt)
+    wrist = reads_wrist(ckpt)
     lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task=f"level_{spec.level}", image_size=size, wrist_camera=wrist), None)
     policy, pre, post, env_pre = (lp.policy, lp.processors["preprocessor"], lp.processors["postprocessor"],
                                   lp.processors["env_preprocessor"])
@@ -174,7 +151,7 @@ def consistency(ckpt: str, root: str, ep: int) -> None:
     policy.reset()
     from_env = []
     for i in range(n):
-        o = _batch(obs)
+        o = observation_batch(obs)
         o["task"] = [env.task_description]
         o = env_pre(o)
         if i == 0:
@@ -190,50 +167,16 @@ def consistency(ckpt: str, root: str, ep: int) -> None:
     print("mean |demo| per dim                  ", np.abs(demo).mean(0).round(4))
 
 
-class Trace(gym.Wrapper):
-    """Records TCP xyz, gripper opening and the target's position after every reset and step."""
-
-    def reset(self, **kw):
-        out = self.env.reset(**kw)
-        self.trace = []
-        self._log(out[0])
-        return out
-
-    def step(self, action):
-        out = self.env.step(action)
-        self._log(out[0])
-        return out
-
-    def _log(self, obs) -> None:
-        e = self.env.unwrapped
-        target = e.sim.object_pos(e.target_index) if e.target_index is not None else np.zeros(3)
-        self.trace.append([*obs["agent_pos"][:3], obs["agent_pos"][-1], *target])
-
-
-def _traced_rollout(wrapper, lp, kind, spec, size: int, wrist: bool, keep: str | None = None):
-    """One episode through LeRobot's rollout with `wrapper` recording state: (trace array, env record),
-    and the wrapper's attribute `keep` as a third item when asked."""
-    make = lambda: wrapper(Driver(SeaWaveEnv(level=1, image_size=size, episode_specs=[spec], wrist_camera=wrist),
-                                  kind, 0))
-    vec = gym.vector.SyncVectorEnv([freeze_after_episode_end(make)])
-    with torch.no_grad():
-        le.rollout(env=vec, seeds=[0], **lp.rollout_kwargs())
-    tr, rec = np.array(vec.get_attr("trace")[0], dtype=float), vec.get_attr("episode_record")[0]
-    kept = vec.get_attr(keep)[0] if keep else None
-    vec.close()
-    return (tr, rec, kept) if keep else (tr, rec)
-
-
 def reach(ckpt: str, skill: str, n: int, size: int, trace: bool = False) -> None:
     specs = [s for s in protocol_episodes("level_1", 95, image_size=size) if s.skill == skill][:n]
-    wrist = _wrist(ckpt)
+    wrist = reads_wrist(ckpt)
     env_cfg = SeaWaveEnvConfig(task="level_1", image_size=size, wrist_camera=wrist)
     for name in ("expert", ckpt):
         lp = pol.load_policy(name, env_cfg, None)
         kind = None if lp.kind == "checkpoint" else lp.kind
         print(lp.label, skill)
         for spec in specs:
-            tr, rec = _traced_rollout(Trace, lp, kind, spec, size, wrist)
+            tr, rec = traced_rollout(Trace, lp, kind, spec, size, wrist)
             xy = np.linalg.norm(tr[:, :2] - tr[:, 4:6], axis=1)
             i = int(xy.argmin())
             print(f"   nearest x-y {100 * xy[i]:.1f} cm (start {100 * xy[0]:.1f}), {100 * (tr[i, 2] - tr[i, 6]):.1f} cm "
@@ -244,41 +187,17 @@ def reach(ckpt: str, skill: str, n: int, size: int, trace: bool = False) -> None
                                          for j in range(0, len(tr), 3)))
 
 
-class GripperTrace(gym.Wrapper):
-    """Records, before every step, the gripper command and where the TCP is against the target, and
-    the observation the command answered."""
-
-    def reset(self, **kw):
-        self.trace = []
-        out = self.env.reset(**kw)
-        self.observations = [out[0]]
-        return out
-
-    def step(self, action):
-        from seawave_sim.skills.door import handle_held
-
-        e = self.env.unwrapped
-        tcp = e.sim.controller.tcp_pose()[0]
-        door = e.target_index is None  # the door skills: the handle is the target
-        goal = e.sim.data.geom_xpos[e.sim.model.geom("door_handle").id] if door else e.sim.object_pos(e.target_index)
-        self.trace.append([float(np.asarray(action).reshape(-1)[-1]), float(np.linalg.norm(tcp[:2] - goal[:2])),
-                           tcp[2] - e.sim.table_z, float(handle_held(e.sim)) if door else np.nan])
-        out = self.env.step(action)
-        self.observations.append(out[0])
-        return out
-
-
 def gripper(ckpt: str, skill: str, n: int, size: int) -> None:
     specs = [s for s in protocol_episodes("level_1", 95, image_size=size) if s.skill == skill][:n]
-    wrist = _wrist(ckpt)
+    wrist = reads_wrist(ckpt)
     lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", image_size=size, wrist_camera=wrist), None)
 
     def command(image_obs, state_obs, task) -> float:  # a fresh chunk's first gripper command
-        return float(_fresh_actions(lp, dict(image_obs, agent_pos=state_obs["agent_pos"]), task, 1)[0, -1])
+        return float(fresh_actions(lp, dict(image_obs, agent_pos=state_obs["agent_pos"]), task, 1)[0, -1])
 
     commands, swaps = [], []
     for spec in specs:
-        tr, rec, obs = _traced_rollout(GripperTrace, lp, None, spec, size, wrist, keep="observations")
+        tr, rec, obs = traced_rollout(GripperTrace, lp, None, spec, size, wrist, keep="observations")
         g, d, z, held = tr.T
         commands.append(g)
         close = int(np.argmax(g < 0.5)) if (g < 0.5).any() else None
@@ -302,38 +221,10 @@ def gripper(ckpt: str, skill: str, n: int, size: int) -> None:
           f"quantiles 5/25/50/75/95 {np.round(np.quantile(g, [0.05, 0.25, 0.5, 0.75, 0.95]), 2).tolist()}")
 
 
-RISE_STEPS = 5  # control steps after the first grasp over which the hand's rise is measured (the expert lifts after 1)
-
-
-class StageTrace(gym.Wrapper):
-    """Records, every control step, the physics state a grasping skill's stages are judged on."""
-
-    def reset(self, **kw):
-        out = self.env.reset(**kw)
-        self.trace = []
-        self._log()
-        return out
-
-    def step(self, action):
-        out = self.env.step(action)
-        self._log()
-        return out
-
-    def _log(self) -> None:
-        e = self.env.unwrapped
-        s, t, r = e.sim, e.target_index, e.reference_index
-        moved = lambda o: float(np.linalg.norm(s.object_pos(o)[:2] - s.initial_object_pos[o][:2]))
-        self.trace.append([s.grasped(t), s.object_bottom_z(t) - s.table_z, s.touching(t, "gripper"),
-                           s.on_table(t), gap(s, t, r) if r is not None else np.nan, moved(t), s.object_tilt(t),
-                           s.grasped(r) if r is not None else np.nan,  # the wrong object of the two named
-                           moved(r) if r is not None else np.nan,
-                           s.controller.tcp_pose()[0][2] - s.table_z])
-
-
 def stages(ckpt: str, skill: str, n: int, size: int, protocol_seed: int | None = None) -> None:
     kw = {} if protocol_seed is None else {"protocol_seed": protocol_seed}
     specs = [s for s in protocol_episodes("level_1", 95, image_size=size, **kw) if s.skill == skill][:n]
-    wrist = _wrist(ckpt)
+    wrist = reads_wrist(ckpt)
     env_cfg = SeaWaveEnvConfig(task="level_1", image_size=size, wrist_camera=wrist)
     for name in ("expert", ckpt):
         lp = pol.load_policy(name, env_cfg, None)
@@ -344,36 +235,6 @@ def stages(ckpt: str, skill: str, n: int, size: int, protocol_seed: int | None =
         counts = stage_counts(lp, specs, size, wrist, verbose=True, rises=rises)
         print(f"  {lp.label}: " + ", ".join(f"{k} {v}/{len(specs)}" for k, v in counts.items())
               + (f"; the hand's rise after the grasp, median {100 * np.median(rises):.1f} cm" if rises else ""))
-
-
-def stage_counts(lp, specs, size: int, wrist: bool, verbose: bool = False, rises: list | None = None) -> dict[str, int]:
-    """How many of `specs` (grasping-skill episodes) `lp` takes through each stage, judged on the
-    physics state StageTrace records every control step. `rises`, if given, gets for each grasped
-    episode how far the hand (TCP) rose in the RISE_STEPS control steps after the first grasp: a
-    hand that hovers there (place and move_near, series AC) averages the way up and the way down."""
-    kind = None if lp.kind == "checkpoint" else lp.kind
-    counts = dict(grasped=0, lifted_5cm=0, set_down=0, released=0, success=0)
-    for spec in specs:
-        tr, rec = _traced_rollout(StageTrace, lp, kind, spec, size, wrist)
-        grasped, lift, held, on_table, gaps, moved, tilt, ref_grasped, ref_moved, tcp_z = tr.T
-        g = int(np.argmax(grasped > 0)) if grasped.any() else None
-        rise = None if g is None else float(tcp_z[g:g + RISE_STEPS + 1].max() - tcp_z[g])
-        if rise is not None and rises is not None:
-            rises.append(rise)
-        top = int(lift.argmax())
-        set_down = bool(lift.max() >= 0.05 and on_table[top:].any())
-        released = not held[-1]
-        for k, v in (("grasped", g is not None), ("lifted_5cm", lift.max() >= 0.05), ("set_down", set_down),
-                     ("released", released and g is not None), ("success", bool(rec["success"]))):
-            counts[k] += int(v)
-        if verbose:
-            print(f"   {spec.target:14s} {g if g is not None else '-':>3} "
-                  f"{'    -' if rise is None else f'{100 * rise:5.1f}'} {100 * lift.max():5.1f} {set_down!s:5} "
-                  f"{released!s:5} {100 * gaps[-1]:6.1f} {100 * moved[-1]:5.1f} {tilt[-1]:5.1f} {rec['success']} "
-                  f"({len(tr) - 1} steps)" + ("" if spec.reference is None else
-                  f"; reference {spec.reference}: grasped {bool(np.nan_to_num(ref_grasped).any())}, "
-                  f"moved {100 * ref_moved[-1]:.1f} cm"))
-    return counts
 
 
 def training_dataset(policy, root: str, episodes: list[int]) -> LeRobotDataset:
@@ -394,7 +255,7 @@ def training_batch(ds: LeRobotDataset, indices, pre) -> dict:
 def fit(ckpt: str, root: str, first: int, n: int) -> None:
     from lerobot_surfer.modeling_surfer import split_previous_action
 
-    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", wrist_camera=_wrist(ckpt)), None)
+    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", wrist_camera=reads_wrist(ckpt)), None)
     policy, pre = lp.policy, lp.processors["preprocessor"]
     ds = training_dataset(policy, root, list(range(first, first + n)))
     keep = [i for i in range(len(ds)) if int(ds.hf_dataset[i]["frame_index"]) < 14]
@@ -419,13 +280,13 @@ def _first_moves(ckpt: str, skill: str, n: int, size: int, instructions=None):
     the first chunk's first five actions under each instruction). `instructions(spec)` lists the
     instructions to try (default: the episode's own)."""
     specs = [s for s in protocol_episodes("level_1", 95, image_size=size) if s.skill == skill][:n]
-    wrist = _wrist(ckpt)
+    wrist = reads_wrist(ckpt)
     lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", image_size=size, wrist_camera=wrist), None)
     for spec in specs:
         env = SeaWaveEnv(level=1, skills=[skill], image_size=size, wrist_camera=wrist)
         obs, _ = env.reset(options={"episode_spec": spec})
         texts = instructions(spec) if instructions else [env.task_description]
-        moves = [_fresh_actions(lp, obs, text)[:, :2].sum(0) for text in texts]
+        moves = [fresh_actions(lp, obs, text)[:, :2].sum(0) for text in texts]
         env.close()
         yield spec, obs["agent_pos"][:2], moves
 
@@ -488,7 +349,7 @@ def where(ckpt: str, skill: str, n: int, size: int, root: str | None = None, lev
                  if r["skill"] == skill and r["spec"]["level"] == level][:n]
     else:
         specs = [s for s in protocol_episodes(f"level_{level}", 95, image_size=size) if s.skill == skill][:n]
-    wrist = _wrist(ckpt)
+    wrist = reads_wrist(ckpt)
     lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task=f"level_{level}", image_size=size, wrist_camera=wrist), None)
     policy, model = lp.policy, lp.policy.model
     if not hasattr(model, "target_head"):
@@ -498,7 +359,7 @@ def where(ckpt: str, skill: str, n: int, size: int, root: str | None = None, lev
     for spec in specs:
         env = SeaWaveEnv(level=level, skills=[skill], image_size=size, wrist_camera=wrist, variant=spec.variant)
         obs, _ = env.reset(options={"episode_spec": spec})
-        o = _batch(obs)
+        o = observation_batch(obs)
         o["task"] = [env.task_description]
         tcp = env.sim.controller.state()[:3]
         others = [env.sim.object_pos(i)[:2] - tcp[:2] for i in range(len(env.sim.body_ids))
@@ -547,7 +408,7 @@ def where(ckpt: str, skill: str, n: int, size: int, root: str | None = None, lev
 
 
 def grads(ckpt: str, root: str) -> None:
-    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", wrist_camera=_wrist(ckpt)), None)
+    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", wrist_camera=reads_wrist(ckpt)), None)
     policy, pre = lp.policy, lp.processors["preprocessor"]
     ds = training_dataset(policy, root, list(range(40)))
     batch = training_batch(ds, np.random.default_rng(0).choice(len(ds), 32, replace=False), pre)

@@ -33,7 +33,7 @@ def servo(ckpt: str, skill: str, n: int, steps: int = 40, size: int = 96) -> np.
     from seawave_sim.datagen.env_state import frame_env_state
 
     specs = [s for s in dp.protocol_episodes("level_1", 95, image_size=size) if s.skill == skill][:n]
-    wrist = dp._wrist(ckpt)
+    wrist = dp.reads_wrist(ckpt)
     lp = dp.pol.load_policy(ckpt, dp.SeaWaveEnvConfig(task="level_1", image_size=size, wrist_camera=wrist), None)
     policy, model = lp.policy, lp.policy.model
     if not hasattr(model, "target_head"):
@@ -46,7 +46,7 @@ def servo(ckpt: str, skill: str, n: int, steps: int = 40, size: int = 96) -> np.
         policy.reset()
         line = []
         for t in range(steps):
-            o = dp._batch(obs)
+            o = dp.observation_batch(obs)
             o["task"] = [env.task]
             b = pre(env_pre(o))
             with torch.inference_mode():

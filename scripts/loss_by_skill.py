@@ -28,7 +28,8 @@ import sys
 import torch
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from diagnose_policy import _wrist, pol, training_batch, training_dataset  # noqa: E402  (threads, offline HF, EGL set there)
+from diagnose_policy import pol, training_batch, training_dataset  # noqa: E402  (threads, offline HF, EGL set there)
+from policy_traces import reads_wrist  # noqa: E402
 
 from seawave_sim.lerobot_env import SeaWaveEnvConfig  # noqa: E402
 
@@ -48,7 +49,7 @@ def chunk_errors(ckpt: str, root: str, episodes: list[int], every: int) -> torch
     """(frames, 7) squared errors averaged over each frame's unpadded chunk steps."""
     from lerobot_surfer.modeling_surfer import split_previous_action
 
-    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", wrist_camera=_wrist(ckpt)), None)
+    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", wrist_camera=reads_wrist(ckpt)), None)
     policy, pre = lp.policy, lp.processors["preprocessor"]
     ds = training_dataset(policy, root, episodes)
     keep = list(range(0, len(ds), every))
@@ -76,7 +77,7 @@ def gradient_shares(ckpt: str, root: str, episodes: list[int], n_batches: int) -
     """(n_batches, 7): the norm of the gradient of each action dimension's term of L_act (its loss
     / 7) over every trained parameter, as a fraction of the norm of L_act's gradient, on random batches of 32 frames in
     training mode (dropout, random shift), as one lerobot-train update sees them."""
-    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", wrist_camera=_wrist(ckpt)), None)
+    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", wrist_camera=reads_wrist(ckpt)), None)
     policy, pre = lp.policy, lp.processors["preprocessor"]
     ds = training_dataset(policy, root, episodes)
     gen = torch.Generator().manual_seed(0)

@@ -1,5 +1,6 @@
-"""The lab notebook's offline and closed-loop diagnostics (scripts/loss_by_skill.py and
-scripts/diagnose_policy.py): the numbers docs/EXPERIMENTS.md quotes from them must mean what it says."""
+"""The lab notebook's offline and closed-loop diagnostics (scripts/loss_by_skill.py,
+scripts/diagnose_policy.py and its rollouts, scripts/policy_traces.py): the numbers
+docs/EXPERIMENTS.md quotes from them must mean what it says."""
 
 import json
 import sys
@@ -11,6 +12,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
 
 import diagnose_policy  # noqa: E402
 import loss_by_skill  # noqa: E402
+import policy_traces  # noqa: E402
 
 from seawave_sim.benchmark import policies as pol  # noqa: E402
 from seawave_sim.benchmark.protocol import protocol_episodes  # noqa: E402
@@ -40,6 +42,13 @@ def test_chunk_mse_averages_each_dimension_over_the_real_steps_of_a_chunk_only()
     torch.testing.assert_close(loss_by_skill.chunk_mse(pred[:, :2], true, is_pad), expected)
 
 
+def test_every_diagnose_policy_command_is_a_function_of_the_script():
+    """The command line names each diagnostic once (USAGE, checked before torch loads): each must be
+    a function the script defines, or `diagnose_policy.py NAME ...` would pass the check and fail later."""
+    missing = [c for c in diagnose_policy.USAGE if not callable(getattr(diagnose_policy, c, None))]
+    assert not missing and set(diagnose_policy.USAGE) >= {"stages", "gripper", "reach"}, missing
+
+
 def test_stage_counts_follow_the_expert_through_a_place_episode_and_not_a_random_policy():
     """The stages come from physics state every control step: the expert's place grasps, lifts the
     object 5 cm, sets it down and lets go; random actions lift nothing and succeed at nothing."""
@@ -47,11 +56,11 @@ def test_stage_counts_follow_the_expert_through_a_place_episode_and_not_a_random
     spec = next(s for s in protocol_episodes("level_1", 95, image_size=size) if s.skill == "place")
     env_cfg = SeaWaveEnvConfig(task="level_1", image_size=size)
     rises = []
-    expert = diagnose_policy.stage_counts(pol.load_policy("expert", env_cfg, None), [spec], size, False, rises=rises)
+    expert = policy_traces.stage_counts(pol.load_policy("expert", env_cfg, None), [spec], size, False, rises=rises)
     assert expert == dict(grasped=1, lifted_5cm=1, set_down=1, released=1, success=1)
     assert len(rises) == 1 and rises[0] > 0.03, rises  # the expert's hand rises right after its grasp
     rises = []
-    rand = diagnose_policy.stage_counts(pol.load_policy("random", env_cfg, None), [spec], size, False, rises=rises)
+    rand = policy_traces.stage_counts(pol.load_policy("random", env_cfg, None), [spec], size, False, rises=rises)
     assert rand["lifted_5cm"] == 0 and rand["set_down"] == 0 and rand["success"] == 0
     assert len(rises) == rand["grasped"]  # one rise per grasped episode, none otherwise
 
