@@ -2,6 +2,7 @@
 
     OMP_NUM_THREADS=1 python scripts/loss_by_skill.py DATASET_ROOT CKPT [CKPT ...] [--per_skill=40] [--every=2] [--skills=a,b]
     OMP_NUM_THREADS=1 python scripts/loss_by_skill.py DATASET_ROOT CKPT [CKPT ...] --grads=N [--skills=a,b]
+    OMP_NUM_THREADS=1 python scripts/loss_by_skill.py DATASET_ROOT CKPT [CKPT ...] --around_grasp [--by_step] [--skills=a,b]
 
 For every skill in DATASET_ROOT (its `meta/seawave_episodes.jsonl` says which episode is which
 skill), the first `--per_skill` episodes, every `--every`-th frame: each checkpoint's predicted
@@ -15,6 +16,14 @@ actions equally well fail it in closed loop for another reason than fitting.
 gradient each action dimension's term carries (the norm of its gradient over every trained
 parameter, over the norm of L_act's): a dimension the policy cannot predict but whose term carries
 a large share is noise steering the whole network.
+
+`--around_grasp`: the chunk's first predicted action against the demonstration's, every frame of
+the episodes (of the skills whose expert closes the gripper), split at the expert's first close
+command: the fraction of each dimension's variance left unexplained (1 - R^2) before the close and
+after it. A policy that answers every frame after the grasp with one action (series AD: it knows the
+hand has closed, not where the hand is) leaves about all of the z and yaw variance there
+unexplained. `--by_step`: the median predicted / demonstrated z, yaw and gripper per step from the
+close as well.
 """
 
 from __future__ import annotations
@@ -25,6 +34,7 @@ import json
 import pathlib
 import sys
 
+import numpy as np
 import torch
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
@@ -73,6 +83,46 @@ def chunk_mse(pred: torch.Tensor, true: torch.Tensor, is_pad: torch.Tensor) -> t
     return sq.sum(1) / real.sum(1, keepdim=True).clamp(min=1)
 
 
+def first_step_fit(ckpt: str, root: str, episodes: list[int]) -> tuple[torch.Tensor, torch.Tensor, np.ndarray]:
+    """Every frame of `episodes`: the chunk's first predicted action and the demonstration's (both in
+    the checkpoint's normalised units) and each frame's step from its episode's first close command;
+    episodes that never close are left out."""
+    from lerobot_surfer.modeling_surfer import split_previous_action
+
+    lp = pol.load_policy(ckpt, SeaWaveEnvConfig(task="level_1", wrist_camera=reads_wrist(ckpt)), None)
+    policy, pre = lp.policy, lp.processors["preprocessor"]
+    ds = training_dataset(policy, root, episodes)
+    grip = np.array([float(a[-1]) for a in ds.hf_dataset["action"]])
+    offsets = close_offsets(np.array([int(e) for e in ds.hf_dataset["episode_index"]]), grip)
+    keep = np.flatnonzero(~np.isnan(offsets))
+    pred, true = [], []
+    for start in range(0, len(keep), 32):
+        batch = training_batch(ds, keep[start:start + 32], pre)
+        with torch.inference_mode():
+            pred.append(policy.predict_action_chunk(batch)[:, 0])
+        true.append(split_previous_action(policy.config, batch)[1][:, 0])  # a_t, not a_{t-1}
+    return torch.cat(pred), torch.cat(true), offsets[keep].astype(int)
+
+
+def close_offsets(episode: np.ndarray, grip: np.ndarray) -> np.ndarray:
+    """Per frame, its step relative to its episode's first close command (gripper action < 0.5):
+    negative before, 0 at the command; NaN in episodes that never close."""
+    out = np.full(len(grip), np.nan)
+    for e in np.unique(episode):
+        idx = np.flatnonzero(episode == e)
+        closed = np.flatnonzero(grip[idx] < 0.5)
+        if len(closed):
+            out[idx] = np.arange(len(idx)) - closed[0]
+    return out
+
+
+def unexplained(pred: torch.Tensor, true: torch.Tensor) -> torch.Tensor:
+    """Per action dimension, 1 - R^2 of pred against true (NaN where the demonstration does not vary)."""
+    var = true.var(0, unbiased=False)
+    mse = ((pred - true) ** 2).mean(0)
+    return torch.where(var > 1e-8, mse / var.clamp(min=1e-8), torch.full_like(var, float("nan")))
+
+
 def gradient_shares(ckpt: str, root: str, episodes: list[int], n_batches: int) -> torch.Tensor:
     """(n_batches, 7): the norm of the gradient of each action dimension's term of L_act (its loss
     / 7) over every trained parameter, as a fraction of the norm of L_act's gradient, on random batches of 32 frames in
@@ -97,6 +147,25 @@ def gradient_shares(ckpt: str, root: str, episodes: list[int], n_batches: int) -
     return torch.stack(shares)
 
 
+def around_grasp(ckpts: list[str], root: str, by_skill: dict[str, list[int]], by_step: bool) -> None:
+    shown = [DIMS.index(d) for d in ("z", "yaw", "grip")]
+    print("| checkpoint | skill | frames before / after the close | 1 - R^2 before: z, yaw, grip | after: z, yaw, grip |")
+    print("|---|---|---|---|---|")
+    for ckpt in ckpts:
+        for skill, eps in by_skill.items():
+            pred, true, off = first_step_fit(ckpt, root, eps)
+            if not len(off):
+                continue  # the expert never closes the gripper in this skill
+            cells = [", ".join(f"{v:.2f}" for v in unexplained(pred[sel], true[sel])[shown].tolist())
+                     for sel in (off < 0, off > 0)]
+            print(f"| {ckpt} | {skill} | {int((off < 0).sum())} / {int((off > 0).sum())} | {cells[0]} | {cells[1]} |")
+            if by_step:
+                for k in range(-2, int(np.percentile(off, 90)) + 1):
+                    p, t = pred[off == k][:, shown].median(0).values, true[off == k][:, shown].median(0).values
+                    print(f"    step {k:+3d} ({int((off == k).sum())} frames): z {p[0]:+.2f} / {t[0]:+.2f}, "
+                          f"yaw {p[1]:+.2f} / {t[1]:+.2f}, grip {p[2]:+.2f} / {t[2]:+.2f}  (predicted / demonstrated)")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("root")
@@ -104,6 +173,9 @@ def main() -> None:
     ap.add_argument("--per_skill", type=int, default=40)
     ap.add_argument("--every", type=int, default=2)
     ap.add_argument("--skills", default="", help="comma-separated skills to keep (default: every skill in the dataset)")
+    ap.add_argument("--around_grasp", action="store_true",
+                    help="instead: the fit before and after the expert's first close command (z, yaw, gripper)")
+    ap.add_argument("--by_step", action="store_true", help="with --around_grasp: medians per step from the close")
     ap.add_argument("--grads", type=int, default=0, metavar="N",
                     help="instead: each action dimension's share of the L_act gradient on N training batches")
     args = ap.parse_args()
@@ -123,6 +195,9 @@ def main() -> None:
         for ckpt in args.ckpts:
             med = gradient_shares(ckpt, args.root, episodes, args.grads).median(0).values
             print(f"| {ckpt} | {args.grads} | " + " | ".join(f"{v:.2f}" for v in med) + " |", flush=True)
+        return
+    if args.around_grasp:
+        around_grasp(args.ckpts, args.root, by_skill, args.by_step)
         return
     print(f"{args.root}: " + ", ".join(f"{s} {len(e)}" for s, e in by_skill.items()) + f" episodes, every {args.every}th frame")
     print("| checkpoint | skill | frames | mean | " + " | ".join(DIMS) + " |")

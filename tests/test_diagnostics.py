@@ -42,6 +42,23 @@ def test_chunk_mse_averages_each_dimension_over_the_real_steps_of_a_chunk_only()
     torch.testing.assert_close(loss_by_skill.chunk_mse(pred[:, :2], true, is_pad), expected)
 
 
+def test_around_grasp_aligns_frames_on_the_first_close_and_scores_a_constant_answer_as_unexplained():
+    """--around_grasp: steps count from each episode's own first close command (a reopening later
+    does not move it; an episode that never closes has none), and a prediction that is one value for
+    every frame leaves all of the demonstration's variance unexplained, a perfect one none."""
+    import numpy as np
+
+    episode = np.array([0, 0, 0, 0, 1, 1, 1, 2, 2])
+    grip = np.array([1.0, 0.0, 0.0, 1.0, 1.0, 1.0, 0.0, 1.0, 1.0])
+    off = loss_by_skill.close_offsets(episode, grip)
+    assert off[:7].tolist() == [-1, 0, 1, 2, -2, -1, 0] and np.isnan(off[7:]).all()
+    true = torch.tensor([[0.0, 1.0], [1.0, 1.0], [2.0, 1.0], [3.0, 1.0]])
+    constant = torch.full_like(true, 1.5)
+    left = loss_by_skill.unexplained(constant, true)
+    assert abs(float(left[0]) - 1.0) < 1e-6 and torch.isnan(left[1])  # the second dimension never varies
+    assert float(loss_by_skill.unexplained(true, true)[0]) == 0.0
+
+
 def test_every_diagnose_policy_command_is_a_function_of_the_script():
     """The command line names each diagnostic once (USAGE, checked before torch loads): each must be
     a function the script defines, or `diagnose_policy.py NAME ...` would pass the check and fail later."""
