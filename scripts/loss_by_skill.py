@@ -179,6 +179,10 @@ def main() -> None:
     ap.add_argument("--grads", type=int, default=0, metavar="N",
                     help="instead: each action dimension's share of the L_act gradient on N training batches")
     args = ap.parse_args()
+    if args.by_step and not args.around_grasp:
+        ap.error("--by_step goes with --around_grasp (medians per step from the close)")
+    if args.grads and args.around_grasp:
+        ap.error("choose one of --grads=N and --around_grasp")
     missing = [c for c in args.ckpts if not (pathlib.Path(c) / "config.json").is_file()]
     if missing:
         sys.exit(f"not a checkpoint folder (no config.json): {missing}")

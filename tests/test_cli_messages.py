@@ -320,6 +320,14 @@ def test_diagnose_policy_refuses_a_bad_command_line_before_torch_loads(args, say
     assert p.returncode == 1 and says in p.stderr, p.stderr[-2000:]
 
 
+@pytest.mark.parametrize("flags, says", [(["--by_step"], "--by_step goes with --around_grasp"),
+                                         (["--grads=2", "--around_grasp"], "choose one of --grads=N and --around_grasp")])
+def test_loss_by_skill_refuses_flags_that_do_not_go_together(flags, says):
+    p = subprocess.run([sys.executable, str(REPO / "scripts/loss_by_skill.py"), "root", "ckpt", *flags],
+                       capture_output=True, text=True, timeout=120, check=False)
+    assert p.returncode == 2 and says in p.stderr, p.stderr[-2000:]
+
+
 def test_bench_cnn_refuses_bad_widths_and_prices_each_width_it_is_given():
     script = str(REPO / "benchmarks/bench_cnn.py")
     bad = subprocess.run([sys.executable, script, "--channels", "16,x"], capture_output=True, text=True,
