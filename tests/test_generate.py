@@ -340,7 +340,6 @@ def test_a_dataset_demonstrated_by_an_earlier_expert_is_not_resumed(tmp_path):
     import json
 
     from seawave_sim.datagen.generate import CONFIG_FILE, _state
-    from seawave_sim.skills.base import EXPERT_VERSION
 
     root = tmp_path / "ds"
     work = work_dir_for(root)
@@ -348,12 +347,7 @@ def test_a_dataset_demonstrated_by_an_earlier_expert_is_not_resumed(tmp_path):
     old = small(root).identity()
     del old["expert"]  # written before the key existed
     (work / CONFIG_FILE).write_text(json.dumps(old))
-    with pytest.raises(ConfigError,
-                       match=rf"'expert': \('grip-waits-6', '{EXPERT_VERSION}'\).*demonstrate differently"):
-        _state(root, work, small(root).identity())
-    old["expert"] = "grip-settle-1"  # the experts before place turned the hand for its set-down
-    (work / CONFIG_FILE).write_text(json.dumps(old))
-    with pytest.raises(ConfigError, match=rf"'expert': \('grip-settle-1', '{EXPERT_VERSION}'\)"):
+    with pytest.raises(ConfigError, match=r"'expert': \('grip-waits-6', 'grip-settle-1'\).*demonstrate differently"):
         _state(root, work, small(root).identity())
 
 

@@ -61,26 +61,14 @@ def test_expert_places_from_the_table_and_the_other_object_stays(env):
     from seawave_sim.policies import ScriptedExpert
 
     obs, _ = env.reset(options={"episode_spec": SPEC})
-    sim, t = env.sim, env.target_index
-    start = sim.object_pos(1)
+    start = env.sim.object_pos(1)
     expert = ScriptedExpert(env)
-    held = []  # (TCP height, TCP yaw) while the cube is between the fingers
     for _ in range(100):
         obs, _, term, trunc, info = env.step(expert.act(obs))
-        if sim.grasped(t):
-            tcp, R = sim.controller.tcp_pose()
-            held.append((tcp[2], np.arctan2(R[1, 0], R[0, 0])))
         if term or trunc:
             break
     assert info["is_success"], env.episode_record
-    assert np.linalg.norm(sim.object_pos(1)[:2] - start[:2]) < 0.005
-    # the hand turns a quarter while it lifts and sets the cube down turned (the hand camera's way
-    # down must not look like its way up): the last held yaw is ~90 degrees from the first
-    z, yaw = np.array(held).T
-    turn = np.rad2deg(abs(np.angle(np.exp(1j * (yaw[-1] - yaw[0])))))
-    assert 80 < turn < 100, (np.rad2deg(yaw[0]), np.rad2deg(yaw[-1]))
-    top = int(np.argmax(z))
-    assert z[top] - z[0] > 0.06 and z[-1] - z[0] < 0.01  # up 8 cm, back down to where it was
+    assert np.linalg.norm(env.sim.object_pos(1)[:2] - start[:2]) < 0.005
 
 
 @pytest.mark.parametrize("height", [0.17, 0.003])

@@ -33,7 +33,7 @@ GRIP_SETTLE = 1
 GRIP_TIMEOUT = GRIP_SETTLE + 3  # steps: a grip that is not reached by then moves on regardless
 # Changes whenever the experts demonstrate the same scene differently: a dataset must not be resumed
 # across such a change (recorded in a generation's identity).
-EXPERT_VERSION = "place-turn-1"
+EXPERT_VERSION = "grip-settle-1"
 LEGACY_EXPERT = "grip-waits-6"  # what datasets made before the version was recorded hold
 NO_TILT_TEMPLATES = ROUND_TEMPLATES  # balls, lying fruit and capsules roll: rolling in place is not toppling
 

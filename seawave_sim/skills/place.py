@@ -23,11 +23,6 @@ MAX_TILT_DEG = 10.0
 DROP_HEIGHT = 0.035
 FALLING = 0.05  # m/s downward
 HOLD_LIFT = 0.08  # m the expert lifts the target's base
-# rad the expert turns the hand while it lifts, and keeps for the set-down: without it the hand
-# camera's frame on the way down at a height is the frame on the way up (3.5 vs 2.9 of 255 for
-# consecutive frames), and a one-frame policy answers both with their mean, hovering
-# (docs/EXPERIMENTS.md, series AC and AD)
-SET_DOWN_TURN = np.pi / 2
 # shapes that look and stand the same either way up: upside down is upright too
 FLIP_SYMMETRIC = ("box", "cylinder", "sphere", "ellipsoid", "capsule")
 
@@ -80,13 +75,11 @@ class Place(Skill):
         yield Waypoint(above(grasp, safe), yaw, 1.0, tol=0.02)
         yield Waypoint(grasp, yaw, 1.0, tol=0.006, hold=1)
         yield grip_waypoint(grasp, yaw, 0.0)
-        # gently up while turning (towards yaw 0, so the wrist stays in [-pi/2, pi/2]), and straight
-        # back down turned: a pause at the top would be a timer too
-        turned = yaw - np.copysign(SET_DOWN_TURN, yaw)
-        yield Waypoint(grasp + np.array([0.0, 0.0, HOLD_LIFT]), turned, 0.0, tol=0.012, speed=0.4)
+        # gently up, and straight back down: a pause at the top would be a timer too
+        yield Waypoint(grasp + np.array([0.0, 0.0, HOLD_LIFT]), yaw, 0.0, tol=0.012, speed=0.4)
         # set it down where its base meets the table again (the grasp may have slipped a little)
         tcp, _ = sim.controller.tcp_pose()
         down = tcp[2] - (sim.object_bottom_z(target) - sim.table_z) + 0.004
-        yield Waypoint(above(tcp, down), turned, 0.0, tol=0.006, hold=1, speed=0.5)
-        yield grip_waypoint(above(tcp, down), turned, 1.0)
-        yield Waypoint(above(tcp, down + 0.1), turned, 1.0, tol=0.02, hold=2)
+        yield Waypoint(above(tcp, down), yaw, 0.0, tol=0.006, hold=1, speed=0.5)
+        yield grip_waypoint(above(tcp, down), yaw, 1.0)
+        yield Waypoint(above(tcp, down + 0.1), yaw, 1.0, tol=0.02, hold=2)
