@@ -99,6 +99,9 @@ class SurferConfig(PreTrainedConfig):
             normalisation, in training and inference), e.g. (0, 1) hides the gripper's x-y: the
             expert's motion from the one fixed start pose is predictable from where the arm already
             is, a shortcut that lets a policy ignore where the image says the target is.
+            The level-1 preset hides (0, 1, 3, 4, 6): x, y, roll, pitch and the gripper opening (the
+            last a copycat of its own close, series AC); the height and yaw it shows help push_aside
+            (docs/EXPERIMENTS.md, series AE).
         cameras: the cameras the policy reads, by name ("front", "wrist" for
             observation.images.<name>); empty reads every camera of the dataset (paper: one). Fewer
             cameras means fewer CNN passes per step: the hand camera alone sees the whole workspace
