@@ -131,6 +131,15 @@ class SurferConfig(PreTrainedConfig):
             for opposite commands, `scripts/demo_twins.py`); the last command can. Not in the paper;
             on the level-1 recipe it cost 10.5 points and place stayed at 0 (docs/EXPERIMENTS.md,
             series J of 2026-12-23): off by default.
+        previous_action_dims: with previous_action_input, the action dimensions of a_{t-1} AP sees
+            (the rest zeroed: the mean); empty sees all of them. (2,), dz alone, says which way the
+            hand was moving in height, what one frame of place cannot, without the x/y motion whose
+            copy cost series J its reaches or the gripper command whose copy series AC measured.
+            On the level-1 preset it fits place's way down on the demonstrations, but place stays
+            at 0 in rollouts (docs/EXPERIMENTS.md, series AI).
+        previous_action_dropout: with previous_action_input, probability, per training sample, that
+            AP sees the mean action instead of a_{t-1}, so that it must also act from the image and
+            state (the copycat remedy); inference always sees it.
         temporal_ensemble_coeff: None, or ACT's temporal ensembling (LeRobot's ACTTemporalEnsembler):
             a chunk is predicted at every step and the action executed is the exponentially weighted
             mean of every chunk's prediction for this step, weights exp(-coeff * i) with i = 0 for the
@@ -239,6 +248,8 @@ class SurferConfig(PreTrainedConfig):
     chunk_size: int = 1
     n_action_steps: int = 1
     previous_action_input: bool = False
+    previous_action_dims: tuple[int, ...] = ()
+    previous_action_dropout: float = 0.0
     temporal_ensemble_coeff: float | None = None
     gripper_threshold: float | None = None
     action_head: str = "continuous"
@@ -333,6 +344,18 @@ class SurferConfig(PreTrainedConfig):
             raise ValueError(f"`action_bin_limit` must be > 0, got {self.action_bin_limit}.")
         if any(d < 0 for d in self.state_mask_dims) or len(set(self.state_mask_dims)) < len(self.state_mask_dims):
             raise ValueError(f"`state_mask_dims` must be distinct state indices >= 0, got {list(self.state_mask_dims)}.")
+        dims = self.previous_action_dims
+        if any(d < 0 for d in dims) or len(set(dims)) < len(dims):
+            raise ValueError(f"`previous_action_dims` must be distinct action indices >= 0, got {list(dims)}.")
+        if dims and not self.previous_action_input:
+            raise ValueError(f"`previous_action_dims` {list(dims)} selects parts of the previous action: it needs "
+                             "`previous_action_input=true`.")
+        if not 0.0 <= self.previous_action_dropout < 1.0:
+            raise ValueError(f"`previous_action_dropout` is a probability in [0, 1) (1 is "
+                             f"previous_action_input=false), got {self.previous_action_dropout}.")
+        if self.previous_action_dropout and not self.previous_action_input:
+            raise ValueError("`previous_action_dropout` hides the previous action from some samples: it needs "
+                             "`previous_action_input=true`.")
         if self.target_loss_weight < 0:
             raise ValueError(f"`target_loss_weight` must be >= 0, got {self.target_loss_weight}.")
         if self.target_head_input not in ("pooled", "image"):
@@ -421,6 +444,9 @@ class SurferConfig(PreTrainedConfig):
             raise ValueError("Surfer needs a 1-D 'action' output.")
         if self.action_feature.type is not FeatureType.ACTION:
             raise ValueError("'action' must be an ACTION feature.")
+        if any(d >= action.shape[0] for d in self.previous_action_dims):
+            raise ValueError(f"`previous_action_dims` {list(self.previous_action_dims)} must index the "
+                             f"{action.shape[0]} action dimensions (0..{action.shape[0] - 1}).")
         if self.action_loss_weights is not None and len(self.action_loss_weights) != action.shape[0]:
             raise ValueError(f"`action_loss_weights` needs one weight per action dimension ({action.shape[0]}), "
                              f"got {len(self.action_loss_weights)}: {list(self.action_loss_weights)}.")

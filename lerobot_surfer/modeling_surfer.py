@@ -361,6 +361,14 @@ class SurferModel(nn.Module):
         if self.config.previous_action_input:
             if previous_action is None:
                 previous_action = states.new_zeros(states.shape[0], self.previous_action_proj.in_features)
+            elif self.config.previous_action_dims:  # only these dimensions seen; the rest the mean
+                seen = torch.zeros_like(previous_action)
+                dims = list(self.config.previous_action_dims)
+                seen[:, dims] = previous_action[:, dims]
+                previous_action = seen
+            if self.training and self.config.previous_action_dropout > 0:  # the mean for some samples
+                keep = torch.rand(previous_action.shape[0], 1, device=previous_action.device)
+                previous_action = previous_action * (keep >= self.config.previous_action_dropout)
             context.append(self.previous_action_proj(previous_action).unsqueeze(1))
         context = torch.cat(context, dim=1)
         return self.action_predictor(self._queries(frames), context, return_pooled=return_pooled,

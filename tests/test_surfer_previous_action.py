@@ -1,6 +1,7 @@
 """previous_action_input: AP sees a_{t-1}, read from the dataset in training and from the policy's
 own last action at inference (docs/EXPERIMENTS.md, series J)."""
 
+import pytest
 import torch
 from surfer_fixtures import tiny_batch, tiny_config
 
@@ -57,3 +58,44 @@ def test_select_action_feeds_back_its_own_last_action_and_reset_forgets_it():
     policy.reset()
     policy.select_action(obs)
     assert seen[2] is None
+
+
+def test_previous_action_dims_show_only_the_chosen_dimensions():
+    policy, cfg, meta = _policy(previous_action_dims=(2,))
+    batch, _, _ = tiny_batch(cfg, meta, batch_size=2, indices=[3, 4])
+    with torch.no_grad():
+        base = policy.predict_action_chunk(batch)
+        for dim, changes in ((0, False), (5, False), (2, True)):
+            other = dict(batch, action=batch["action"].clone())
+            other["action"][:, 0, dim] += 2.0  # a_{t-1} differs in this dimension only
+            assert torch.allclose(base, policy.predict_action_chunk(other)) is not changes, dim
+
+
+def test_previous_action_dims_are_checked_before_any_work():
+    with pytest.raises(ValueError, match="previous_action_input=true"):
+        tiny_config(previous_action_dims=(2,))
+    with pytest.raises(ValueError, match=r"distinct action indices"):
+        _policy(previous_action_dims=(2, 2))
+    with pytest.raises(ValueError, match=r"must index the 7 action dimensions \(0..6\)"):
+        _policy(previous_action_dims=(7,))
+
+
+def test_previous_action_dropout_hides_it_from_some_training_samples_only():
+    policy, cfg, meta = _policy(previous_action_dropout=0.5)
+    batch, _, _ = tiny_batch(cfg, meta, batch_size=8, indices=list(range(1, 9)))  # every frame has an a_{t-1}
+    seen = []
+    policy.model.previous_action_proj.register_forward_hook(lambda m, args, out: seen.append(args[0].detach()))
+    torch.manual_seed(3)
+    policy.train()
+    policy.forward(batch)
+    hidden = (seen[-1] == 0).all(dim=1)
+    assert 0 < int(hidden.sum()) < 8  # some samples see the mean, the others a_{t-1}
+    torch.testing.assert_close(seen[-1][~hidden], split_previous_action(cfg, batch)[0][~hidden])
+    policy.eval()
+    with torch.no_grad():
+        policy.predict_action_chunk(batch)
+    assert not (seen[-1] == 0).all(dim=1).any()  # inference always sees it
+    with pytest.raises(ValueError, match="previous_action_input=true"):
+        tiny_config(previous_action_dropout=0.5)
+    with pytest.raises(ValueError, match=r"probability in \[0, 1\)"):
+        tiny_config(previous_action_input=True, previous_action_dropout=1.0)
