@@ -45,6 +45,9 @@ class SurferConfig(PreTrainedConfig):
             the current one by a few millimetres of motion; one a second back (10 at 10 Hz) shows
             what the hand was doing, e.g. whether the object place holds was just grasped or has
             been carried (lifting and setting down pass through the same states).
+        history_grad: train the image encoder through the history frames as well as the current
+            one. False encodes the earlier frames without gradients (the same weights, features
+            detached): the backward pass then covers the current frame only.
         vision_encoder: "clip" (pretrained CLIP vision tower, loaded by `vision_model_name`) or
             "cnn" (small conv net trained from scratch, for CPU).
         vision_model_name: Hub id or local folder of a CLIP checkpoint (full CLIPModel or vision-only).
@@ -194,6 +197,7 @@ class SurferConfig(PreTrainedConfig):
 
     n_obs_steps: int = 3
     history_stride: int = 1
+    history_grad: bool = True
 
     normalization_mapping: dict[str, NormalizationMode] = field(
         default_factory=lambda: {
@@ -310,6 +314,9 @@ class SurferConfig(PreTrainedConfig):
         if self.history_stride > 1 and self.n_obs_steps == 1:
             raise ValueError(f"`history_stride` ({self.history_stride}) spaces the frames of a history: it needs "
                              f"`n_obs_steps` >= 2, got n_obs_steps=1.")
+        if not self.history_grad and self.n_obs_steps == 1:
+            raise ValueError("`history_grad=false` detaches the history frames' features: it needs "
+                             "`n_obs_steps` >= 2, got n_obs_steps=1.")
         if self.n_action_steps > self.chunk_size:
             raise ValueError(
                 f"`n_action_steps` ({self.n_action_steps}) must be <= `chunk_size` ({self.chunk_size}): "

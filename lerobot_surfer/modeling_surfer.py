@@ -176,10 +176,8 @@ class SurferPolicy(PreTrainedPolicy):
         images = [im.unsqueeze(1).expand(-1, k, *im.shape[1:]) if im.ndim == 4 else im for im in images]
         if states.ndim == 2:
             states = states.unsqueeze(1).expand(-1, k, -1)
-        b = states.shape[0]
         text = self.model.encode_instruction(batch[OBS_LANGUAGE_TOKENS], batch[OBS_LANGUAGE_ATTENTION_MASK])
-        frames = self.model.tokenize_frames([im[:, :k].flatten(0, 1) for im in images],
-                                            text.repeat_interleave(k, 0)).unflatten(0, (b, k))
+        frames = self.model.tokenize_window(images, text, k)
         previous = split_previous_action(self.config, batch)[0] if ACTION in batch else None
         head_out = self.model.predict_action(frames, states[:, :k], text, previous_action=previous)
         return self.model.action_head.decode(head_out)
@@ -392,8 +390,7 @@ class SurferModel(nn.Module):
         if self.training and self.config.instruction_dropout > 0:
             drop = torch.rand(b, *[1] * (text.ndim - 1), device=text.device) < self.config.instruction_dropout
             text = torch.where(drop, self.null_text.expand_as(text), text)
-        frames = self.tokenize_frames([im[:, :k].flatten(0, 1) for im in images],
-                                      text.repeat_interleave(k, 0)).unflatten(0, (b, k))
+        frames = self.tokenize_window(images, text, k)
         states = batch[OBS_STATE]
         if states.ndim == 2:  # one frame read as the dataset's row (no observation window): (B, 1, D)
             states = states.unsqueeze(1)
@@ -403,6 +400,19 @@ class SurferModel(nn.Module):
         if self.training and self.config.state_dropout > 0:  # the whole state hidden from some samples
             states = states * (torch.rand(b, 1, 1, device=states.device) >= self.config.state_dropout)
         return frames, states, text
+
+    def tokenize_window(self, images: list[Tensor], text: Tensor, k: int) -> Tensor:
+        """(B, k, T, D) tokens of frames t-(k-1)s..t; without history_grad only frame t is trained
+        through (the earlier ones cost a forward pass, not a backward one)."""
+        b = text.shape[0]
+        if self.config.history_grad or k == 1 or not torch.is_grad_enabled():
+            return self.tokenize_frames([im[:, :k].flatten(0, 1) for im in images],
+                                        text.repeat_interleave(k, 0)).unflatten(0, (b, k))
+        with torch.no_grad():
+            past = self.tokenize_frames([im[:, : k - 1].flatten(0, 1) for im in images],
+                                        text.repeat_interleave(k - 1, 0)).unflatten(0, (b, k - 1))
+        current = self.tokenize_frames([im[:, k - 1] for im in images], text).unsqueeze(1)
+        return torch.cat([past, current], dim=1)
 
     def losses(self, batch: dict[str, Tensor], images: list[Tensor], next_is_pad: Tensor | None):
         """Per-sample L_act (plus target_loss_weight * L_target when that is on), per-sample L_scene

@@ -89,3 +89,24 @@ def test_several_runs_pool_in_pairs_and_one_floor_pairs_with_all(tmp_path, capsy
     assert "4/8" in row and "0/8" in row and "| 4 / 0 |" in row
     assert compare_runs.main([f"{a1},{a2}", f"{b1},{b2},{b1}"]) == 2
     assert "3 runs in RUN_B for 2 in RUN_A" in capsys.readouterr().err
+
+
+BASELINES = Path(__file__).resolve().parents[1] / "docs" / "results" / "level1_baselines"
+
+
+@pytest.mark.parametrize("episode_set, protocol_seed", [("protocol", 20231115), ("validation", 20231116)])
+def test_committed_level1_baselines_are_the_current_protocol_episodes(episode_set, protocol_seed):
+    """docs/results/level1_baselines pairs later runs with the preset and blind without retraining:
+    valid only while the benchmark still plays these episodes (a protocol change must regenerate them)."""
+    from seawave_sim.benchmark.protocol import PROTOCOL_SEED, protocol_episodes, spec_hash
+
+    assert PROTOCOL_SEED == 20231115
+    specs = protocol_episodes("level_1", 95, protocol_seed=protocol_seed, image_size=96)
+    runs = {name: compare_runs.load(str(BASELINES / f"{episode_set}_{name}.jsonl")) for name in ("AE1s1000", "blind")}
+    for name, run in runs.items():
+        assert sorted(run) == [("level_1", k) for k in range(95)], name
+        stale = [k for k, spec in enumerate(specs) if run[("level_1", k)]["spec_hash"] != spec_hash(spec)]
+        assert not stale, f"{name}: episodes {stale[:5]} are no longer the protocol's: rerun and recommit"
+    solved = {name: sum(r["success"] for r in run.values()) for name, run in runs.items()}
+    expected = {"protocol": {"AE1s1000": 48, "blind": 14}, "validation": {"AE1s1000": 42, "blind": 11}}
+    assert solved == expected[episode_set]  # the counts docs/EXPERIMENTS.md series AJ quotes

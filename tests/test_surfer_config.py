@@ -116,6 +116,8 @@ def test_delta_indices_cover_history_and_next_frame():
         SurferConfig(device="cpu", n_obs_steps=1, history_stride=10)
     with pytest.raises(ValueError, match=r"`history_stride` must be >= 1, got 0"):
         SurferConfig(device="cpu", history_stride=0)
+    with pytest.raises(ValueError, match=r"`history_grad=false` .* needs `n_obs_steps` >= 2, got n_obs_steps=1"):
+        SurferConfig(device="cpu", n_obs_steps=1, history_grad=False)
 
 
 def test_training_presets():

@@ -48,6 +48,33 @@ def test_forward_shapes_and_logged_losses():
     assert policy.predict_action_chunk(batch).shape == (4, 1, 7)
 
 
+def test_history_grad_false_trains_through_the_current_frame_only():
+    """The same weights give the same loss; the history frames still change it, but only the
+    current frame passes a gradient back (to the pixels, hence to the encoder)."""
+    trained, cfg, meta = _policy(use_scene_prediction=False)
+    detached, _, _ = _policy(use_scene_prediction=False, history_grad=False)
+    batch, _, _ = tiny_batch(cfg, meta, batch_size=4, indices=[3, 5, 8, 11])
+    k = cfg.n_obs_steps
+    assert k >= 2 and batch[IMG].shape[1] == k
+
+    def loss_and_pixel_grad(policy, images):
+        policy.eval()  # no random shift: both policies compute the same forward pass
+        images = images.clone().requires_grad_(True)
+        loss = _losses(policy, {**batch, IMG: images})[0].mean()
+        loss.backward()
+        return loss.item(), images.grad.abs().flatten(2).sum(-1)  # (B, k)
+
+    loss_t, grad_t = loss_and_pixel_grad(trained, batch[IMG])
+    loss_d, grad_d = loss_and_pixel_grad(detached, batch[IMG])
+    assert abs(loss_t - loss_d) < 1e-6
+    assert (grad_t[:, : k - 1] > 0).all() and (grad_d[:, : k - 1] == 0).all()
+    assert (grad_d[:, k - 1] > 0).all()
+    assert torch.allclose(grad_d[:, k - 1], grad_t[:, k - 1], rtol=1e-4, atol=1e-8)
+    moved = batch[IMG].clone()
+    moved[:, 0] = torch.rand_like(moved[:, 0])
+    assert abs(loss_and_pixel_grad(detached, moved)[0] - loss_d) > 1e-5  # the history is still read
+
+
 ENCODER = {"backbone", "token_learner", "token_proj", "frame_pos", "slot_pos"}
 CONTEXT = {"text_proj", "text_type", "state_encoder", "state_pos"}
 
