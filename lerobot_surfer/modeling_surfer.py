@@ -405,7 +405,7 @@ class SurferModel(nn.Module):
         """(B, k, T, D) tokens of frames t-(k-1)s..t; without history_grad only frame t is trained
         through (the earlier ones cost a forward pass, not a backward one)."""
         b = text.shape[0]
-        if self.config.history_grad or k == 1 or not torch.is_grad_enabled():
+        if self.config.history_grad or not torch.is_grad_enabled():  # the config refuses it with k = 1
             return self.tokenize_frames([im[:, :k].flatten(0, 1) for im in images],
                                         text.repeat_interleave(k, 0)).unflatten(0, (b, k))
         with torch.no_grad():
