@@ -102,11 +102,13 @@ def test_committed_level1_baselines_are_the_current_protocol_episodes(episode_se
 
     assert PROTOCOL_SEED == 20231115
     specs = protocol_episodes("level_1", 95, protocol_seed=protocol_seed, image_size=96)
-    runs = {name: compare_runs.load(str(BASELINES / f"{episode_set}_{name}.jsonl")) for name in ("AE1s1000", "blind")}
+    names = ("AK1s1000", "AE1s1000", "blind")  # the preset (12 000 steps), 10 000 steps, the floor
+    runs = {name: compare_runs.load(str(BASELINES / f"{episode_set}_{name}.jsonl")) for name in names}
     for name, run in runs.items():
         assert sorted(run) == [("level_1", k) for k in range(95)], name
         stale = [k for k, spec in enumerate(specs) if run[("level_1", k)]["spec_hash"] != spec_hash(spec)]
         assert not stale, f"{name}: episodes {stale[:5]} are no longer the protocol's: rerun and recommit"
     solved = {name: sum(r["success"] for r in run.values()) for name, run in runs.items()}
-    expected = {"protocol": {"AE1s1000": 48, "blind": 14}, "validation": {"AE1s1000": 42, "blind": 11}}
-    assert solved == expected[episode_set]  # the counts docs/EXPERIMENTS.md series AJ quotes
+    expected = {"protocol": {"AK1s1000": 53, "AE1s1000": 48, "blind": 14},
+                "validation": {"AK1s1000": 49, "AE1s1000": 42, "blind": 11}}
+    assert solved == expected[episode_set]  # the counts docs/EXPERIMENTS.md series AJ and AK quote

@@ -150,7 +150,7 @@ def test_cpu_preset_parses_and_flags_override():
 
 
 def test_level1_preset_is_the_cpu_preset_with_the_level1_recipe():
-    """surfer_cpu_level1.json changes only what docs/EXPERIMENTS.md (series F, F2, AE) kept for level 1."""
+    """surfer_cpu_level1.json changes only what docs/EXPERIMENTS.md (series F, F2, AE, AL) kept for level 1."""
     cpu = _parse_preset("surfer_cpu.json", "--dataset.repo_id=local/x")
     l1 = _parse_preset("surfer_cpu_level1.json", "--dataset.repo_id=local/x")
     recipe = {"use_scene_prediction": False, "cameras": ["wrist"], "film_instruction": True,
@@ -158,7 +158,7 @@ def test_level1_preset_is_the_cpu_preset_with_the_level1_recipe():
     assert {k: getattr(l1.policy, k) for k in recipe} == recipe
     same = [k for k in vars(cpu.policy) if k not in recipe]
     assert {k: getattr(l1.policy, k) for k in same} == {k: getattr(cpu.policy, k) for k in same}
-    assert (l1.steps, l1.batch_size, l1.seed, l1.num_workers) == (10000, 32, 1000, 1)
+    assert (l1.steps, l1.batch_size, l1.seed, l1.num_workers) == (12000, 32, 1000, 1)
 
 
 @pytest.mark.parametrize("name", ["surfer_paper.json", "surfer_cpu.json", "surfer_cpu_level1.json"])
