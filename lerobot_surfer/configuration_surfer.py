@@ -143,6 +143,11 @@ class SurferConfig(PreTrainedConfig):
         previous_action_dropout: with previous_action_input, probability, per training sample, that
             AP sees the mean action instead of a_{t-1}, so that it must also act from the image and
             state (the copycat remedy); inference always sees it.
+        previous_action_lag: with previous_action_input, how many steps back the action AP sees is,
+            a_{t-lag} (1: a_{t-1}). The gripper command about a second back ((6,), lag 10) is open
+            before a grasp and closed before a release: it tells the two still, closed-hand moments at
+            the bottom of place apart, which ask for "lift" and "let go": on the level-1 preset (with
+            dropout 0.5) place succeeds in 5 of 48 episodes against 0, level 1 unchanged (series AN).
         temporal_ensemble_coeff: None, or ACT's temporal ensembling (LeRobot's ACTTemporalEnsembler):
             a chunk is predicted at every step and the action executed is the exponentially weighted
             mean of every chunk's prediction for this step, weights exp(-coeff * i) with i = 0 for the
@@ -254,6 +259,7 @@ class SurferConfig(PreTrainedConfig):
     previous_action_input: bool = False
     previous_action_dims: tuple[int, ...] = ()
     previous_action_dropout: float = 0.0
+    previous_action_lag: int = 1
     temporal_ensemble_coeff: float | None = None
     gripper_threshold: float | None = None
     action_head: str = "continuous"
@@ -360,6 +366,9 @@ class SurferConfig(PreTrainedConfig):
         if not 0.0 <= self.previous_action_dropout < 1.0:
             raise ValueError(f"`previous_action_dropout` is a probability in [0, 1) (1 is "
                              f"previous_action_input=false), got {self.previous_action_dropout}.")
+        if self.previous_action_lag < 1 or (self.previous_action_lag > 1 and not self.previous_action_input):
+            raise ValueError(f"`previous_action_lag` ({self.previous_action_lag}) is the steps back of the previous "
+                             "action AP sees: >= 1, and > 1 needs `previous_action_input=true`.")
         if self.previous_action_dropout and not self.previous_action_input:
             raise ValueError("`previous_action_dropout` hides the previous action from some samples: it needs "
                              "`previous_action_input=true`.")
@@ -484,8 +493,8 @@ class SurferConfig(PreTrainedConfig):
     @property
     def action_delta_indices(self) -> list[int]:
         # a_t (the paper's A(t+1), which leads to frame t+1) and, when chunking, the actions after it;
-        # a_{t-1} first when AP is given the previous action
-        return list(range(-1 if self.previous_action_input else 0, self.chunk_size))
+        # a_{t-lag} first when AP is given the previous action
+        return ([-self.previous_action_lag] if self.previous_action_input else []) + list(range(self.chunk_size))
 
     @property
     def reward_delta_indices(self) -> None:

@@ -85,7 +85,8 @@ class SurferPolicy(PreTrainedPolicy):
         self._states: deque[Tensor] = deque(maxlen=span)
         self._instruction: tuple[Tensor, Tensor] | None = None  # (tokens, embedding) of this episode
         self._action_queue: deque[Tensor] = deque(maxlen=self.config.n_action_steps)
-        self._previous_action: Tensor | None = None  # the last action returned (normalised)
+        # the last previous_action_lag actions returned (normalised); AP sees the oldest once full
+        self._past_actions: deque[Tensor] = deque(maxlen=self.config.previous_action_lag)
         self._predicted_scene: Tensor | None = None
         self.last_scene_error: Tensor | None = None
         self._ensembler = None
@@ -115,9 +116,9 @@ class SurferPolicy(PreTrainedPolicy):
 
     @torch.no_grad()
     def select_action(self, batch: dict[str, Tensor]) -> Tensor:
-        """One action per call (see `_next_action`); remembered as the next prediction's previous action."""
+        """One action per call (see `_next_action`); remembered for a later prediction's previous action."""
         action = self._next_action(batch)
-        self._previous_action = action
+        self._past_actions.append(action)
         return action
 
     def _next_action(self, batch: dict[str, Tensor]) -> Tensor:
@@ -146,7 +147,9 @@ class SurferPolicy(PreTrainedPolicy):
             every = self.config.history_stride
             frames = torch.stack(list(self._frames)[::every], 1)
             states = torch.stack(list(self._states)[::every], 1)
-            head_out = self.model.predict_action(frames, states, text, previous_action=self._previous_action)
+            past = self._past_actions  # a_{t-lag}; before the episode's lag-th step, the mean (as in training)
+            previous = past[0] if len(past) == past.maxlen else None
+            head_out = self.model.predict_action(frames, states, text, previous_action=previous)
             if self.config.use_scene_prediction and self.config.predict_scene_at_inference:
                 self._predicted_scene = self.model.predict_scene(frames, head_out, text)
             chunk = self.model.action_head.decode(head_out)
@@ -166,7 +169,7 @@ class SurferPolicy(PreTrainedPolicy):
     def predict_action_chunk(self, batch: dict[str, Tensor]) -> Tensor:
         """Stateless prediction (B, chunk_size, A): images/state with a time axis (B, k, ...) are the history;
         without one the single frame is repeated k times. With previous_action_input the previous action
-        is a training-format batch's a_{t-1} (`split_previous_action`), or the mean action without one."""
+        is a training-format batch's a_{t-lag} (`split_previous_action`), or the mean action without one."""
         self.eval()
         k = self.config.n_obs_steps
         images = [batch[key] for key in self.image_keys]
@@ -203,9 +206,9 @@ class SurferPolicy(PreTrainedPolicy):
 
 
 def split_previous_action(config, batch: dict[str, Tensor]) -> tuple[Tensor | None, Tensor, Tensor | None]:
-    """A training batch's (a_{t-1} or None, a_t.. (B, chunk, A), their padding mask or None). With
-    previous_action_input the batch's actions start one step early (action_delta_indices); an a_{t-1}
-    before the episode's start is padding and becomes the mean action (zeros), as at inference."""
+    """A training batch's (a_{t-lag} or None, a_t.. (B, chunk, A), their padding mask or None). With
+    previous_action_input the batch's actions start with a_{t-lag} (action_delta_indices); one before
+    the episode's start is padding and becomes the mean action (zeros), as at inference."""
     actions, pad = batch[ACTION], batch.get("action_is_pad")
     if not config.previous_action_input:
         return None, actions, pad

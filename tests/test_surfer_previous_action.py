@@ -99,3 +99,27 @@ def test_previous_action_dropout_hides_it_from_some_training_samples_only():
         tiny_config(previous_action_dropout=0.5)
     with pytest.raises(ValueError, match=r"probability in \[0, 1\)"):
         tiny_config(previous_action_input=True, previous_action_dropout=1.0)
+
+
+def test_previous_action_lag_reads_the_action_lag_steps_back_in_training_and_at_inference():
+    policy, cfg, meta = _policy(previous_action_lag=3, previous_action_dims=(6,))
+    assert cfg.action_delta_indices == [-3, 0, 1, 2]
+    batch, _, _ = tiny_batch(cfg, meta, batch_size=3, indices=[2, 3, 4])  # frames 2-4 of episode 0
+    previous, actions, _ = split_previous_action(cfg, batch)
+    assert torch.equal(previous[0], torch.zeros_like(previous[0]))  # frame 2 has no a_{-1}
+    first, _, _ = tiny_batch(cfg, meta, batch_size=1, indices=[0])  # frame 0's window: pad, a_0, a_1, a_2
+    torch.testing.assert_close(previous[1], first["action"][0, 1])  # frame 3 sees a_0
+    torch.testing.assert_close(previous[2], first["action"][0, 2])  # frame 4 sees a_1
+    obs = {IMG: batch[IMG][:1], STATE: batch[STATE][:1], TOKENS: batch[TOKENS][:1], MASK: batch[MASK][:1]}
+    seen = []
+    predict = policy.model.predict_action
+    policy.model.predict_action = lambda *a, previous_action=None, **kw: (
+        seen.append(previous_action), predict(*a, previous_action=previous_action, **kw))[1]
+    policy.reset()
+    returned = [policy.select_action(obs) for _ in range(5)]  # predicts at calls 1, 3 and 5
+    assert seen[0] is None and seen[1] is None  # fewer than 3 actions executed yet: the mean
+    torch.testing.assert_close(seen[2], returned[1])  # call 5 sees the action of call 2, 3 steps back
+    with pytest.raises(ValueError, match="previous_action_lag"):
+        tiny_config(previous_action_lag=10)
+    with pytest.raises(ValueError, match="previous_action_lag"):
+        tiny_config(previous_action_input=True, previous_action_lag=0)
