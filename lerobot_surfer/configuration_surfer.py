@@ -146,8 +146,9 @@ class SurferConfig(PreTrainedConfig):
         previous_action_lag: with previous_action_input, how many steps back the action AP sees is,
             a_{t-lag} (1: a_{t-1}). The gripper command about a second back ((6,), lag 10) is open
             before a grasp and closed before a release: it tells the two still, closed-hand moments at
-            the bottom of place apart, which ask for "lift" and "let go": on the level-1 preset (with
-            dropout 0.5) place succeeds in 5 of 48 episodes against 0, level 1 unchanged (series AN).
+            the bottom of place apart, which ask for "lift" and "let go": on the level-1 preset place
+            succeeds in 5 of 48 episodes with dropout 0.5, 6 of 24 without (the preset: 0), level 1
+            unchanged (docs/EXPERIMENTS.md, series AN).
         temporal_ensemble_coeff: None, or ACT's temporal ensembling (LeRobot's ACTTemporalEnsembler):
             a chunk is predicted at every step and the action executed is the exponentially weighted
             mean of every chunk's prediction for this step, weights exp(-coeff * i) with i = 0 for the
