@@ -105,7 +105,7 @@ def test_previous_action_lag_reads_the_action_lag_steps_back_in_training_and_at_
     policy, cfg, meta = _policy(previous_action_lag=3, previous_action_dims=(6,))
     assert cfg.action_delta_indices == [-3, 0, 1, 2]
     batch, _, _ = tiny_batch(cfg, meta, batch_size=3, indices=[2, 3, 4])  # frames 2-4 of episode 0
-    previous, actions, _ = split_previous_action(cfg, batch)
+    previous, _, _ = split_previous_action(cfg, batch)
     assert torch.equal(previous[0], torch.zeros_like(previous[0]))  # frame 2 has no a_{-1}
     first, _, _ = tiny_batch(cfg, meta, batch_size=1, indices=[0])  # frame 0's window: pad, a_0, a_1, a_2
     torch.testing.assert_close(previous[1], first["action"][0, 1])  # frame 3 sees a_0
